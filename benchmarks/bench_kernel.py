@@ -28,11 +28,11 @@ from pathlib import Path
 
 import numpy as np
 
-from granular.chains import sphere_chain
-from granular.contact import LinkKind, hertz_sphere_sphere
-from granular.integrate import Numerics, Record, run, run_reference
-from granular.materials import load_materials
-from granular.system import System
+from granular.core.materials import load_materials
+from granular.core.system import System
+from granular.laws.contact import LinkKind, hertz_sphere_sphere
+from granular.numerics.integrate import Numerics, Record, run, run_reference
+from granular.scene.chains import sphere_chain
 
 HERE = Path(__file__).resolve().parent
 R = 0.01

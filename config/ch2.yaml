@@ -1,5 +1,5 @@
 # Chapter 2 (Zhang sec. 2.1-2.3, App. A-B): chains of composite cylinders.
-# Particles are built by granular.composite from the named materials; each particle is
+# Particles are built by granular.physics.composite from the named materials; each particle is
 # one body with the Palmgren line contact (Eq. 17) of its effective modulus E_e
 # (Eqs. 18, 26, 27), except in the *_layers studies (layer-resolving reduced model).
 # The `chain` block is shared: the pipeline merges it into every study's params.

@@ -1,4 +1,4 @@
-"""Shared fixtures; the small chains come from :func:`granular.chains.sphere_chain`."""
+"""Shared fixtures; the small chains come from :func:`granular.scene.chains.sphere_chain`."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from granular.materials import load_materials
+from granular.core.materials import load_materials
 
 REPO = Path(__file__).resolve().parents[1]
 

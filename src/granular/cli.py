@@ -11,7 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .errors import GranularError, RunRefused, SceneError
+from granular.core.errors import GranularError, RunRefused, SceneError
 
 __all__ = ["main"]
 
@@ -32,10 +32,10 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        from .dataset import to_dataset, write_netcdf
-        from .integrate import choose_dt, run
-        from .materials import load_materials
-        from .scene import load_scene
+        from granular.core.materials import load_materials
+        from granular.io.dataset import to_dataset, write_netcdf
+        from granular.numerics.integrate import choose_dt, run
+        from granular.scene import load_scene
 
         mats = load_materials(args.materials) if args.materials else None
         scene = load_scene(args.scene, mats)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import yaml
 
-from granular import theory
+from granular.physics import theory
 from granular.studies import ch1
 
 from .goldens import check_golden

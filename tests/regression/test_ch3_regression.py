@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from granular import equivalence as eq
+from granular.physics import equivalence as eq
 from granular.studies import ch3
 
 from .goldens import check_golden

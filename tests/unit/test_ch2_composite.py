@@ -1,4 +1,4 @@
-"""Composite cylinders (granular.composite): Eqs. 18, 20, 24-27, the sandwich rule and the
+"""Composite cylinders (granular.physics.composite): Eqs. 18, 20, 24-27, the sandwich rule and the
 layer-resolving reduced model, against closed forms."""
 
 import math
@@ -6,11 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from granular import composite as C
-from granular.contact import palmgren_cylinders
-from granular.errors import SceneError
-from granular.integrate import Record, run
-from granular.materials import Material, load_materials
+from granular.core.errors import SceneError
+from granular.core.materials import Material, load_materials
+from granular.laws.contact import palmgren_cylinders
+from granular.numerics.integrate import Record, run
+from granular.physics import composite as C
 
 M = load_materials()
 S, W = M["steel_ch2"], M["nylon_ch2"]

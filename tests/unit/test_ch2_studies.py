@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from granular.errors import SceneError
+from granular.core.errors import SceneError
 from granular.figures import ch2 as F
 from granular.studies import ch2
 

@@ -7,11 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from granular import contact as C
-from granular import equivalence as eq
-from granular import theory
-from granular.errors import SceneError
-from granular.materials import Material, load_materials
+from granular.core.errors import SceneError
+from granular.core.materials import Material, load_materials
+from granular.laws import contact as C
+from granular.physics import equivalence as eq
+from granular.physics import theory
 
 
 @pytest.fixture(scope="module")

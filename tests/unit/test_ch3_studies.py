@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 import yaml
 
-from granular import equivalence as eq
-from granular.errors import SceneError
-from granular.integrate import Numerics, Record, choose_dt, run
-from granular.materials import Material, load_materials
+from granular.core.errors import SceneError
+from granular.core.materials import Material, load_materials
+from granular.numerics.integrate import Numerics, Record, choose_dt, run
+from granular.physics import equivalence as eq
 from granular.scene import build_scene
 from granular.studies import ch3
 

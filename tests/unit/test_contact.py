@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from granular import contact as C
-from granular.materials import Material
+from granular.core.materials import Material
+from granular.laws import contact as C
 
 STEEL = Material("steel", 200e9, 7927.5, 0.28)
 NYLON = Material("nylon", 3e9, 1140.0, 0.4)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from granular.dataset import write_netcdf
+from granular.io.dataset import write_netcdf
 
 
 def test_write_roundtrip(tmp_path):

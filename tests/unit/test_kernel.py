@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from scipy.special import beta as beta_fn
 
-from granular.chains import sphere_chain
-from granular.contact import LinkKind
-from granular.errors import RunRefused
-from granular.integrate import Numerics, Record, run, run_reference
-from granular.system import System, concatenate
+from granular.core.errors import RunRefused
+from granular.core.system import System, concatenate
+from granular.laws.contact import LinkKind
+from granular.numerics.integrate import Numerics, Record, run, run_reference
+from granular.scene.chains import sphere_chain
 
 R = 0.01
 V0 = 0.3
@@ -258,7 +258,7 @@ def test_order4_conserves_energy_and_momentum_on_hertz_chain(steel):
 
 
 def test_chain_layout_matches_general_scatter(steel):
-    from granular import kernel
+    from granular.numerics import kernel
 
     s = sphere_chain(steel, 100, R, V0, wall=True)
     s.kind[::3] = LinkKind.POWER  # mixed kinds take the called chain loop
@@ -286,7 +286,7 @@ def test_chain_layout_matches_general_scatter(steel):
 def test_three_force_layouts_integrate_alike(steel, extra):
     """The written-out all-Hertz loop, the called chain loop and the general scatter
     give the same run (same physics, different loop shapes: round-off only)."""
-    from granular import kernel
+    from granular.numerics import kernel
 
     base = sphere_chain(steel, 30, R, V0, wall=True, **extra)
     mixed = sphere_chain(steel, 30, R, V0, wall=True, **extra)

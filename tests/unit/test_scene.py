@@ -5,8 +5,8 @@ import math
 
 import pytest
 
-from granular.contact import LinkKind
-from granular.errors import SceneError
+from granular.core.errors import SceneError
+from granular.laws.contact import LinkKind
 from granular.scene import build_scene
 
 BASE = {

@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from granular import theory
-from granular.contact import hertz_sphere_sphere
-from granular.materials import Material
+from granular.core.materials import Material
+from granular.laws.contact import hertz_sphere_sphere
+from granular.physics import theory
 
 STEEL = Material("steel", 200e9, 7927.5, 0.28)
 

@@ -4,8 +4,8 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from granular.errors import SceneError
-from granular.materials import load_materials
+from granular.core.errors import SceneError
+from granular.core.materials import load_materials
 from granular.scene import build_scene
 
 validate(config, "../schemas/config.schema.yaml")

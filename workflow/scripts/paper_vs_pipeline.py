@@ -2,7 +2,7 @@
 
 import yaml
 
-from granular.paper import load_paper_values, paper_vs_pipeline, write_table
+from granular.io.paper import load_paper_values, paper_vs_pipeline, write_table
 
 merged = {}
 for path in snakemake.input["values"]:

@@ -3,7 +3,7 @@
 import importlib
 import logging
 
-from granular.dataset import write_netcdf
+from granular.io.dataset import write_netcdf
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
 module, func = snakemake.params.func.split(":")

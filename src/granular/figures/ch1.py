@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from .. import theory
-from ..plotting import panel_label, plt, save
+from granular.figures.plotting import panel_label, plt, save
+from granular.physics import theory
 
 __all__ = ["fig1b", "fig4a", "fig_speed_width", "table_speed_width", "values"]
 

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..plotting import panel_label, plt, save
+from granular.figures.plotting import panel_label, plt, save
 
 __all__ = ["fig6", "fig7", "fig8", "fig_layers", "fig9", "fig10", "fig11", "fig12", "fig13",
            "fig53", "fig54", "table1", "table_speed_definitions", "trends", "statements",

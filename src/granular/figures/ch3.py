@@ -1,7 +1,7 @@
 """Chapter 3 figures and tables (Zhang Tables 3-5, Figs. 16, 18, 20, 22, 56, 57, 59, 60).
 
 Figure functions only read datasets of :mod:`granular.studies.ch3` (and draw theory
-curves from :mod:`granular.equivalence`); they never simulate.
+curves from :mod:`granular.physics.equivalence`); they never simulate.
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from .. import equivalence as eq
-from ..plotting import panel_label, plt, save
+from granular.figures.plotting import panel_label, plt, save
+from granular.physics import equivalence as eq
 
 __all__ = ["table3", "table4", "table5", "table_groups", "fig16", "fig18", "fig20", "fig22",
            "fig56", "fig57", "fig59", "fig60", "values"]

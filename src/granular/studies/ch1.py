@@ -16,11 +16,12 @@ import math
 import numpy as np
 import xarray as xr
 
-from .. import theory, waves
-from ..dataset import study_attrs, to_dataset
-from ..errors import SceneError
-from ..integrate import Record, RunResult, run
-from ..scene import Scene, build_scene
+from granular.core.errors import SceneError
+from granular.io.dataset import study_attrs, to_dataset
+from granular.measures import waves
+from granular.numerics.integrate import Record, RunResult, run
+from granular.physics import theory
+from granular.scene import Scene, build_scene
 
 __all__ = ["solitary", "speed_sweep", "shock", "chain_constants"]
 
@@ -210,12 +211,12 @@ def shock(cfg: dict) -> xr.Dataset:
     """Shock-like waves under a sustained load with the Eq. 14 dissipation.
 
     A piston pushes the chain at constant speed v_p. Behind the front the contacts
-    settle at the Rankine-Hugoniot overlap ``d_f`` (:func:`granular.theory.shock_overlap`),
+    settle at the Rankine-Hugoniot overlap ``d_f`` (:func:`granular.physics.theory.shock_overlap`),
     with tangent stiffness ``k_t``. The dashpot is given as ``eta = c / sqrt(m k_t)``.
     A wave is called *oscillatory* when the probe contact force overshoots the final
     force ``F_f = K d_f^n`` by more than ``overshoot_threshold`` (config), else
     *monotonic*. The DEM critical eta is located by bisection on that criterion and
-    set beside the linear-tail estimate :func:`granular.theory.shock_critical_damping`.
+    set beside the linear-tail estimate :func:`granular.physics.theory.shock_critical_damping`.
 
     Parameters
     ----------

@@ -11,7 +11,7 @@ with the study's own block) and returns an xarray Dataset.
 * :func:`core_shell_sweep`, :func:`sandwich_sweep` - Figs. 8(a) and 11(a, b): DEM speed and
   the long-wave theory against zeta / zeta*.
 * :func:`core_shell_layers`, :func:`sandwich_layers` - Figs. 9, 10, 12, 13 with the
-  layer-resolving reduced model (:func:`granular.composite.layered_chain`).
+  layer-resolving reduced model (:func:`granular.physics.composite.layered_chain`).
 * :func:`static` - Fig. 54 analogue: quasi-static compression of two W-S particles.
 
 Measures (stated once, used by every study)
@@ -36,13 +36,13 @@ import math
 import numpy as np
 import xarray as xr
 
-from .. import composite as C
-from .. import waves
-from ..dataset import study_attrs
-from ..errors import SceneError
-from ..integrate import Numerics, Record, RunResult, run
-from ..materials import Material, load_materials
-from ..scene import build_scene
+from granular.core.errors import SceneError
+from granular.core.materials import Material, load_materials
+from granular.io.dataset import study_attrs
+from granular.measures import waves
+from granular.numerics.integrate import Numerics, Record, RunResult, run
+from granular.physics import composite as C
+from granular.scene import build_scene
 
 __all__ = [
     "references", "validation", "maps", "core_shell_sweep", "sandwich_sweep",
@@ -577,7 +577,8 @@ def _layers(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Data
                 "boundary": layer_names},
     )
     _attrs_ok(ds, results, hashes, name)
-    ds.attrs["model"] = "R*: layer-resolving reduced model (granular.composite.layered_chain)"
+    ds.attrs["model"] = ("R*: layer-resolving reduced model "
+                         "(granular.physics.composite.layered_chain)")
     return ds
 
 

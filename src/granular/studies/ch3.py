@@ -6,7 +6,7 @@
 * :func:`groups` - the four generalized and four restricted groups (Figs. 20, 22, 60,
   markers of Fig. 18), each pair integrated with one common time step, with the
   equivalence error ``max |v_a - v_b| / v_m`` at the dissertation's diameters and at the
-  diameter of the beta rule (:func:`granular.equivalence.generalized_diameter`).
+  diameter of the beta rule (:func:`granular.physics.equivalence.generalized_diameter`).
 * :func:`decay` - App. E: a 0.1 mm gap between particles 11 and 12 and guide friction
   f = 0.3 against the ideal chain (Figs. 57, 59).
 
@@ -33,13 +33,14 @@ import math
 import numpy as np
 import xarray as xr
 
-from .. import equivalence as eq
-from .. import theory, waves
-from ..dataset import study_attrs
-from ..errors import SceneError
-from ..integrate import Numerics, Record, RunResult, choose_dt, run
-from ..materials import Material, load_materials, resolve_material
-from ..scene import build_scene
+from granular.core.errors import SceneError
+from granular.core.materials import Material, load_materials, resolve_material
+from granular.io.dataset import study_attrs
+from granular.measures import waves
+from granular.numerics.integrate import Numerics, Record, RunResult, choose_dt, run
+from granular.physics import equivalence as eq
+from granular.physics import theory
+from granular.scene import build_scene
 
 __all__ = ["first_hump", "hump_peak", "chain_scene", "sensor", "groups", "decay"]
 
@@ -434,7 +435,7 @@ def groups(cfg: dict) -> xr.Dataset:
 
     Each group is a pair (a, b) of 10-sphere chains with identical strikers at v_i. It
     is run twice: with b at the dissertation's diameter (variant ``paper``) and with b
-    at the diameter :func:`granular.equivalence.generalized_diameter` gives from a
+    at the diameter :func:`granular.physics.equivalence.generalized_diameter` gives from a
     (variant ``beta_rule``, equal beta by construction). Both chains of a variant share
     one time step and duration, so their velocity records are sampled at the same
     times. Measured: equivalence error ``max |v_a - v_b| / v_m`` (whole run and first

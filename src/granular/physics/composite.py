@@ -39,15 +39,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .contact import (
+from granular.core.errors import SceneError
+from granular.core.materials import Material
+from granular.core.system import System
+from granular.laws.contact import (
     LinkKind,
     hertz_sphere_cylinder,
     palmgren_cylinder_flat,
     palmgren_cylinders,
 )
-from .errors import SceneError
-from .materials import Material
-from .system import System
 
 __all__ = [
     "N_PALMGREN",
@@ -175,7 +175,7 @@ class CompositeCylinder:
         """The particle as one homogeneous material (E_e, mean density, shell nu)."""
         vol = math.pi * self.radii[-1] ** 2 * self.length
         return Material(name=f"{self.label}_effective", E=self.E_e, rho=self.mass / vol,
-                        nu=self.nu, source="Zhang Eqs. 18, 20, 26, 27 (granular.composite)")
+                        nu=self.nu, source="Zhang Eqs. 18, 20, 26, 27 (granular.physics.composite)")
 
     def contact(self, other: CompositeCylinder | None = None):
         """Palmgren law (Eq. 17) with this particle and ``other`` (None: rigid flat)."""

@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .materials import Material
+from granular.core.materials import Material
 
 __all__ = [
     "LinkKind",

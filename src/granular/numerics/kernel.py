@@ -1,7 +1,7 @@
 """Numba kernels: link forces, energies and the velocity-Verlet loop.
 
 :func:`link_forces` (any topology) serves both integrators, the Verlet loop here and
-the scipy reference in :mod:`granular.integrate`, so they integrate the same
+the scipy reference in :mod:`granular.numerics.integrate`, so they integrate the same
 right-hand side; the Verlet loop also has faster loops for plain chains
 (:func:`link_layout`), tested to give the same run.
 

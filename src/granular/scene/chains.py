@@ -2,7 +2,7 @@
 
 Scene files (:mod:`granular.scene`) describe arbitrary chains; this module builds the
 plain one that tests, benchmarks and quick studies keep needing, directly as a
-:class:`~granular.system.System`.
+:class:`~granular.core.system.System`.
 """
 
 from __future__ import annotations
@@ -11,9 +11,14 @@ import math
 
 import numpy as np
 
-from .contact import LinkKind, hertz_sphere_flat, hertz_sphere_sphere, kind_for_exponent
-from .materials import Material
-from .system import System
+from granular.core.materials import Material
+from granular.core.system import System
+from granular.laws.contact import (
+    LinkKind,
+    hertz_sphere_flat,
+    hertz_sphere_sphere,
+    kind_for_exponent,
+)
 
 __all__ = ["sphere_chain"]
 

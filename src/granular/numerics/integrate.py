@@ -1,6 +1,6 @@
-"""Running a :class:`~granular.system.System`: time step, checks, and the two integrators.
+"""Running a :class:`~granular.core.system.System`: time step, checks, and the two integrators.
 
-``run`` is the production path (numba velocity Verlet, :func:`granular.kernel.verlet`).
+``run`` is the production path (numba velocity Verlet, :func:`granular.numerics.kernel.verlet`).
 ``run_reference`` integrates the same right-hand side with scipy's DOP853 for tests and
 the numerics study.
 
@@ -9,7 +9,7 @@ Time step
 The step comes from the scene. Every link's largest possible approach is bounded by
 the energy available to it (initial kinetic + elastic energy, plus ``2 m v^2`` per
 moving kinematic body, ``m`` the largest mobile mass: for a piston this bound is 1.9
-times the Rankine-Hugoniot overlap of :func:`granular.theory.shock_overlap`, and the
+times the Rankine-Hugoniot overlap of :func:`granular.physics.theory.shock_overlap`, and the
 undamped shock of Chapter 1 reaches 1.74 times it), plus twice the static approach
 under all external forces. The tangent stiffness ``n K d^(n-1)`` there bounds the
 largest eigenfrequency through Gershgorin's theorem,
@@ -36,10 +36,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import kernel
-from .contact import LinkKind
-from .errors import RunRefused
-from .system import System
+from granular.core.errors import RunRefused
+from granular.core.system import System
+from granular.laws.contact import LinkKind
+from granular.numerics import kernel
 
 __all__ = ["Numerics", "Record", "RunResult", "choose_dt", "run", "run_reference",
            "stability_limit"]
@@ -92,7 +92,7 @@ class Numerics:
     max_record_bytes: float = 4.0 * 2**30
 
     def substeps(self) -> np.ndarray:
-        """Substep weights of one step (see :func:`granular.kernel.verlet`)."""
+        """Substep weights of one step (see :func:`granular.numerics.kernel.verlet`)."""
         if self.order == 2:
             return np.array([1.0])
         if self.order == 4:
@@ -214,7 +214,7 @@ def stability_limit(s: System, d: np.ndarray, soft_floor: bool = True,
                     inv_mass: np.ndarray | None = None) -> float:
     """Verlet limit ``2/w_max`` [s] with tangent stiffnesses at approaches ``d`` (L,).
 
-    See :func:`granular.kernel.stability_dt`; with a dashpot the limit is
+    See :func:`granular.numerics.kernel.stability_dt`; with a dashpot the limit is
     ``2 / (w_max + lam_c)``, ``lam_c = max_i inv_mass_i sum_l 2 c_l``.
     """
     inv_m = s.inv_mass if inv_mass is None else inv_mass
@@ -279,7 +279,7 @@ def run(s: System, duration: float, record: Record | None = None,
         What to store (default: force and velocity of everything, every step).
     numerics : Numerics, optional
     check : bool
-        Refuse (raise :class:`~granular.errors.RunRefused`) a run whose stability
+        Refuse (raise :class:`~granular.core.errors.RunRefused`) a run whose stability
         margin or energy error is out of bounds. Only tests of the checks turn it off.
 
     Returns

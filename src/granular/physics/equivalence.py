@@ -46,9 +46,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import theory
-from .errors import SceneError
-from .materials import Material
+from granular.core.errors import SceneError
+from granular.core.materials import Material
+from granular.physics import theory
 
 __all__ = [
     "BETA_PREFACTOR",

@@ -1,7 +1,7 @@
 """Scene files: a YAML description of a chain, validated into a :class:`System`.
 
 A scene is a mapping (from a YAML file, or a slice of the pipeline's config). Every
-entry is checked; the first problem raises :class:`~granular.errors.SceneError` naming
+entry is checked; the first problem raises :class:`~granular.core.errors.SceneError` naming
 its key and the allowed range. The format is documented in the README ("Scene files").
 
 Body and contact numbering
@@ -23,11 +23,11 @@ from typing import Any
 import numpy as np
 import yaml
 
-from . import contact as C
-from .errors import SceneError
-from .integrate import Numerics, Record
-from .materials import Material, load_materials, resolve_material
-from .system import System
+from granular.core.errors import SceneError
+from granular.core.materials import Material, load_materials, resolve_material
+from granular.core.system import System
+from granular.laws import contact as C
+from granular.numerics.integrate import Numerics, Record
 
 __all__ = ["Scene", "build_scene", "load_scene", "scene_hash", "SCENE_KEYS"]
 

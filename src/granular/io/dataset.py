@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__
-from .integrate import RunResult
+from granular import __version__
+from granular.numerics.integrate import RunResult
 
 __all__ = ["to_dataset", "write_netcdf", "provenance", "git_commit", "study_attrs"]
 

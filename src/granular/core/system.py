@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .contact import ContactLaw, LinkKind
+from granular.laws.contact import ContactLaw, LinkKind
 
 __all__ = ["System", "concatenate"]
 
@@ -35,7 +35,7 @@ class System:
     left, right : ndarray of int64, shape (L,)
         Body indices of each link (left is at smaller x).
     kind : ndarray of int64, shape (L,)
-        :class:`~granular.contact.LinkKind` code per link.
+        :class:`~granular.laws.contact.LinkKind` code per link.
     K, n : ndarray, shape (L,)
         Law coefficient [N/m**n] and exponent [-].
     gap : ndarray, shape (L,)

@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 
-from .errors import SceneError
+from granular.core.errors import SceneError
 
 __all__ = ["Material", "default_materials_path", "load_materials", "resolve_material"]
 
@@ -60,7 +60,7 @@ def default_materials_path() -> Path:
     env = os.environ.get("GRANULAR_MATERIALS")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2] / "config" / "materials.yaml"
+    return Path(__file__).resolve().parents[3] / "config" / "materials.yaml"
 
 
 @lru_cache(maxsize=8)

@@ -1,0 +1,1 @@
+"""Core data: the :class:`~granular.core.system.System` arrays, materials, errors."""

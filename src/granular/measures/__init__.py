@@ -1,0 +1,1 @@
+"""Wave measures (speeds, widths, humps), each defined once for every chapter."""

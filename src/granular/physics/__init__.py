@@ -1,0 +1,2 @@
+"""Closed-form theory and the chapters' particle models (composite cylinders,
+equivalent systems)."""
