@@ -31,7 +31,8 @@ import numpy as np
 from granular.core.materials import load_materials
 from granular.core.system import System
 from granular.laws.contact import LinkKind, hertz_sphere_sphere
-from granular.numerics.integrate import Numerics, Record, run, run_reference
+from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.reference import run_reference
 from granular.scene.chains import sphere_chain
 
 HERE = Path(__file__).resolve().parent

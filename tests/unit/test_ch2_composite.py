@@ -134,7 +134,7 @@ def test_layered_chain_static_compliance_is_the_Ee_law_at_F_ref(p):
     for link in range(s.n_links):
         i, j = s.left[link], s.right[link]
         li, lj = s.body_label[i], s.body_label[j]
-        d = F / s.K[link] if s.kind[link] == 3 else (F / s.K[link]) ** (1 / s.n[link])
+        d = s.law(link).overlap_for_force(F)
         if li.startswith("p1.R") and lj.startswith("p1.R"):
             period += d
         elif li.startswith("p2.L") and lj.startswith("p2.L"):

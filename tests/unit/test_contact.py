@@ -16,7 +16,7 @@ def test_identical_spheres_reduce_to_eq4():
     law = C.hertz_sphere_sphere(STEEL, R, STEEL, R)
     eq4 = STEEL.E * math.sqrt(2 * R) / (3 * (1 - STEEL.nu**2))
     assert law.K == pytest.approx(eq4, rel=1e-14)
-    assert law.n == 1.5 and law.kind == C.LinkKind.HERTZ
+    assert law.n == 1.5 and law.code == C.LinkKind.HERTZ
 
 
 def test_dissimilar_spheres_eq2():
@@ -48,7 +48,7 @@ def test_palmgren_identical_is_eq17():
     law = C.palmgren_cylinders(STEEL, STEEL, length)
     eq17 = STEEL.E * length ** (8 / 9) / (2.81 * (1 - STEEL.nu**2))
     assert law.K == pytest.approx(eq17, rel=1e-14)
-    assert law.n == pytest.approx(10 / 9) and law.kind == C.LinkKind.PALMGREN
+    assert law.n == pytest.approx(10 / 9) and law.code == C.LinkKind.PALMGREN
 
 
 def test_law_helpers_are_consistent():
@@ -65,6 +65,6 @@ def test_law_helpers_are_consistent():
 
 
 def test_kind_for_exponent():
-    assert C.power_law(1.0, 1.5).kind == C.LinkKind.HERTZ
-    assert C.power_law(1.0, 10 / 9).kind == C.LinkKind.PALMGREN
-    assert C.power_law(1.0, 0.8).kind == C.LinkKind.POWER
+    assert C.power_law(1.0, 1.5).code == C.LinkKind.HERTZ
+    assert C.power_law(1.0, 10 / 9).code == C.LinkKind.PALMGREN
+    assert C.power_law(1.0, 0.8).code == C.LinkKind.POWER

@@ -8,8 +8,9 @@ from scipy.special import beta as beta_fn
 
 from granular.core.errors import RunRefused
 from granular.core.system import System, concatenate
-from granular.laws.contact import LinkKind
-from granular.numerics.integrate import Numerics, Record, run, run_reference
+from granular.laws.contact import Law, LinkKind, bonded_spring, power_law
+from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.reference import run_reference
 from granular.scene.chains import sphere_chain
 
 R = 0.01
@@ -50,7 +51,7 @@ def test_two_sphere_impact_matches_hertz(steel):
     # t_c = 2 delta_max / v * int_0^1 (1 - x^(5/2))^(-1/2) dx
     s = _hertz_pair(steel)
     mu = s.mass[0] / 2
-    K = s.K[0]
+    K = s.law(0).K
     dmax = (5 * mu * V0**2 / (4 * K)) ** 0.4
     tc = 2 * dmax / V0 * (2 / 5) * beta_fn(2 / 5, 1 / 2)
     res = run(s, 1.5 * tc, Record(fields=("contact_force",)))
@@ -106,7 +107,7 @@ def test_batch_equals_separate_runs(steel, materials):
 def test_gap_delays_first_contact():
     # body 0 moves at 1 m/s toward body 1 across a 0.1 mm gap
     s = System(mass=[1.0, 1.0], u0=[0, 0], v0=[1.0, 0.0], left=[0], right=[1],
-               kind=[LinkKind.HERTZ], K=[1e9], n=[1.5], gap=[1e-4], spacing=[0.02])
+               laws=[power_law(1e9, 1.5)], gap=[1e-4], spacing=[0.02])
     res = run(s, 2e-4, Record(fields=("contact_force",)), Numerics(dt=1e-8))
     t_first = res.time[np.argmax(res.contact_force[:, 0] > 0)]
     assert t_first == pytest.approx(1e-4, abs=2e-8)
@@ -116,7 +117,7 @@ def test_coulomb_friction_stop_distance_and_stick():
     mu_g = 0.3 * 9.81
     v0 = 0.5
     s = System(mass=[0.1, 0.1], u0=[0, 0], v0=[v0, 0.0], left=[0], right=[1],
-               kind=[LinkKind.HERTZ], K=[1e9], n=[1.5], gap=[1.0], spacing=[0.02],
+               laws=[power_law(1e9, 1.5)], gap=[1.0], spacing=[0.02],
                friction_acc=[mu_g, mu_g], f_ext=[0.0, 0.2 * 0.1 * 9.81])
     res = run(s, 0.3, Record(fields=("velocity", "displacement")), Numerics(dt=1e-5))
     # body 0 slides to rest at v0^2 / (2 mu g) after v0 / (mu g)
@@ -131,7 +132,7 @@ def test_coulomb_friction_stop_distance_and_stick():
 
 def test_onsite_damping_is_exponential():
     gamma = 50.0
-    s = System(mass=[0.1], u0=[0], v0=[1.0], left=[], right=[], kind=[], K=[], n=[],
+    s = System(mass=[0.1], u0=[0], v0=[1.0], left=[], right=[], laws=[],
                gap=[], spacing=[], onsite_rate=[gamma])
     res = run(s, 0.05, Record(fields=("velocity",)), Numerics(dt=1e-5))
     np.testing.assert_allclose(res.velocity[:, 0], np.exp(-gamma * res.time), rtol=1e-12)
@@ -166,10 +167,7 @@ def test_unstable_step_is_refused(steel):
 def test_step_is_refined_until_the_energy_tolerance_is_met(steel):
     # softening contacts (n < 1) are stiffest at first touch: with n = 0.8 the default
     # step misses 1e-6 (measured 1.4e-6) and is refined from the measured error
-    s = sphere_chain(steel, 20, R, V0, wall=True)
-    s.K[:] = s.K * (1e-6) ** (1.5 - 0.8)
-    s.n[:] = 0.8
-    s.kind[:] = LinkKind.POWER
+    s = sphere_chain(steel, 20, R, V0, wall=True, exponent=0.8)
     first = run(s, 1.5e-3, Record(fields=()), check=False)
     assert first.energy_error > 1e-6
     res = run(s, 1.5e-3, Record(fields=()))
@@ -180,10 +178,7 @@ def test_step_is_refined_until_the_energy_tolerance_is_met(steel):
 
 def test_never_closed_soft_contact_does_not_block_the_run(steel):
     # n < 1 with a gap that never closes within the run: no stiffness, no refusal
-    s = sphere_chain(steel, 10, R, V0, wall=True)
-    s.K[:] = s.K * (1e-6) ** (1.5 - 0.8)
-    s.n[:] = 0.8
-    s.kind[:] = LinkKind.POWER
+    s = sphere_chain(steel, 10, R, V0, wall=True, exponent=0.8)
     s.gap[7] = 1e-3
     res = run(s, 2e-4, Record(fields=()))
     assert res.dmax[8] <= 0 and res.stability_margin > 5
@@ -210,11 +205,9 @@ def test_energy_error_is_relative_to_the_dynamic_energy(materials):
 
 @pytest.mark.parametrize("n", [10 / 9, 2.5, 1.25])
 def test_other_exponents_conserve_energy_at_default_dt(steel, n):
-    s = sphere_chain(steel, 20, R, V0, wall=True)
     # K chosen so that the force at 1 um overlap equals the Hertz force there
-    s.K[:] = s.K * (1e-6) ** (1.5 - n)
-    s.n[:] = n
-    s.kind[:] = LinkKind.PALMGREN if n == 10 / 9 else LinkKind.POWER
+    s = sphere_chain(steel, 20, R, V0, wall=True, exponent=n)
+    assert s.kind[0] == (LinkKind.PALMGREN if n == 10 / 9 else LinkKind.POWER)
     res = run(s, 1.5e-3, Record(fields=()))
     assert res.energy_error <= 1e-6
     assert res.momentum_error < 1e-12
@@ -223,7 +216,7 @@ def test_other_exponents_conserve_energy_at_default_dt(steel, n):
 def _bond_pair(v0=1.0, k=1.0e6, m=0.1):
     """Two masses joined by a linear bond: relative motion x = (v0/w) sin(w t)."""
     return System(mass=[m, m], u0=[0, 0], v0=[v0, 0.0], left=[0], right=[1],
-                  kind=[LinkKind.BOND], K=[k], n=[1.0], gap=[0.0], spacing=[0.02])
+                  laws=[bonded_spring(k)], gap=[0.0], spacing=[0.02])
 
 
 @pytest.mark.parametrize("order,ratio", [(2, 4.0), (4, 16.0)])
@@ -261,7 +254,9 @@ def test_chain_layout_matches_general_scatter(steel):
     from granular.numerics import kernel
 
     s = sphere_chain(steel, 100, R, V0, wall=True)
-    s.kind[::3] = LinkKind.POWER  # mixed kinds take the called chain loop
+    # mixed kinds take the called chain loop
+    s = s.with_laws([power_law(s.law(l).K, 1.5 + 1e-9 * (l % 3 == 0))
+                     for l in range(s.n_links)])
     assert kernel.link_layout(s.left, s.right, s.kind, s.n_bodies) == kernel.CHAIN
     rng = np.random.default_rng(3)
     u = rng.normal(0, 1e-6, s.n_bodies)
@@ -270,12 +265,12 @@ def test_chain_layout_matches_general_scatter(steel):
     for layout in (kernel.GENERAL, kernel.CHAIN):
         F, f, fd = np.zeros(s.n_links), np.zeros(s.n_bodies), np.zeros(s.n_bodies)
         dm = np.full(s.n_links, -np.inf)
-        args = (u, v, s.left, s.right, s.kind, s.K, s.n, s.gap, np.zeros(s.n_bodies), False,
-                np.zeros(s.n_links), False, F, f, fd, dm)
+        args = (u, v, kernel.Bodies(*[np.zeros(s.n_bodies)] * 5), s.links(), False, False,
+                F, f, fd, dm, True)
         if layout == kernel.GENERAL:
             kernel.link_forces(*args)
         else:
-            kernel.chain_forces(*args, True)
+            kernel.chain_forces(*args)
         out.append((F, f, dm))
     for a, b in zip(out[0], out[1], strict=True):
         np.testing.assert_allclose(a, b, rtol=1e-14, atol=1e-300)
@@ -290,7 +285,10 @@ def test_three_force_layouts_integrate_alike(steel, extra):
 
     base = sphere_chain(steel, 30, R, V0, wall=True, **extra)
     mixed = sphere_chain(steel, 30, R, V0, wall=True, **extra)
-    mixed.kind[5] = LinkKind.POWER  # n stays 1.5: same law through _law
+    # link 5 as a general power law with n = 1.5: the same force through the dispatch
+    mixed = mixed.with_laws([power_law(mixed.law(l).K, 1.5) if l != 5 else
+                             Law("power", (mixed.law(l).K, 1.5)) for l in range(31)])
+    assert mixed.kind[5] == LinkKind.POWER and mixed.kind[4] == LinkKind.HERTZ
     batch, bsl, _ = concatenate([base, sphere_chain(steel, 2, R, 0.0)])
     assert kernel.link_layout(base.left, base.right, base.kind, base.n_bodies) == \
         kernel.CHAIN_HERTZ
@@ -323,7 +321,7 @@ def test_dashpot_on_a_bond_is_second_order():
     # a smooth viscous force: the predicted closing-velocity dashpot keeps order 2
     m, k, c = 0.1, 1e6, 20.0
     s = System(mass=[m, m], u0=[0, 0], v0=[1.0, 0.0], left=[0], right=[1],
-               kind=[LinkKind.BOND], K=[k], n=[1.0], gap=[0.0], spacing=[0.02],
+               laws=[bonded_spring(k)], gap=[0.0], spacing=[0.02],
                dashpot=[c])
     mu = m / 2
     w0 = math.sqrt(k / mu)
@@ -351,7 +349,7 @@ def test_contact_dashpot_is_first_order_at_the_switch_on(steel):
 def test_constant_external_force_gives_exact_free_fall():
     # Verlet integrates a constant force exactly: u = g t^2 / 2, energy conserved
     g = 9.81
-    s = System(mass=[0.2], u0=[0.0], v0=[0.0], left=[], right=[], kind=[], K=[], n=[],
+    s = System(mass=[0.2], u0=[0.0], v0=[0.0], left=[], right=[], laws=[],
                gap=[], spacing=[], f_ext=[0.2 * g])
     res = run(s, 0.1, Record(fields=("displacement", "velocity")), Numerics(dt=1e-4))
     np.testing.assert_allclose(res.displacement[:, 0], 0.5 * g * res.time**2, rtol=1e-12,

@@ -127,7 +127,7 @@ def test_chain_assembly_numbering_and_laws(materials):
     m = st.rho * math.pi * 0.02**3 / 6
     assert s.mass[1] == pytest.approx(m, rel=1e-14)
     # the wall contact is sphere-flat, stiffer than sphere-sphere
-    assert s.K[-1] > s.K[1]
+    assert s.law(s.n_links - 1).K > s.law(1).K
 
 
 def test_cylinders_get_palmgren_and_sphere_striker_gets_hertz(materials):
@@ -155,7 +155,7 @@ def test_hollow_cylinder_requires_a_law(materials):
     assert exc.value.key == "end.contact"
     sc["end"]["contact"] = {"k": 3e8, "n": 1.1}
     s = build_scene(sc, materials).system
-    assert list(s.n) == [1.5, 0.985, 0.985, 1.1]
+    assert [s.law(l).n for l in range(s.n_links)] == [1.5, 0.985, 0.985, 1.1]
     assert s.kind[1] == LinkKind.POWER
 
 
@@ -171,12 +171,12 @@ def test_group_law_holds_inside_its_group_only(materials):
     s = build_scene(sc, materials).system
     # contacts: 0 striker-p1, 1 p1-p2, 2 p2-p3 (sphere-cylinder), 3 p3-p4 (group law),
     # 4 p4-p5 (cylinder-sphere), 5 p5-p6, 6 p6-wall
-    assert s.n[3] == 1.2 and s.K[3] == 5e8
-    assert s.n[2] == 1.5 and s.n[4] == 1.5 and s.K[2] == s.K[4] != 5e8
+    assert s.law(3).n == 1.2 and s.law(3).K == 5e8
+    assert s.law(2).n == 1.5 and s.law(4).n == 1.5 and s.law(2).K == s.law(4).K != 5e8
     # an explicit per-contact law overrides any other
     sc["contacts"] = [{"index": 2, "k": 7e8, "n": 1.3}]
     s = build_scene(sc, materials).system
-    assert (s.K[2], s.n[2]) == (7e8, 1.3)
+    assert (s.law(2).K, s.law(2).n) == (7e8, 1.3)
     sc["contacts"].append({"index": 2, "k": 1.0, "n": 1.0})
     with pytest.raises(SceneError, match="given twice"):
         build_scene(sc, materials)

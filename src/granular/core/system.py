@@ -13,11 +13,12 @@ Sign convention: displacement ``u`` and velocity ``v`` are positive toward the f
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import InitVar, dataclass, field, replace
 
 import numpy as np
 
-from granular.laws.contact import ContactLaw, LinkKind
+from granular.laws import registry
+from granular.laws.contact import Law, pack
 
 __all__ = ["System", "concatenate"]
 
@@ -34,14 +35,19 @@ class System:
         Initial displacement [m] and velocity [m/s].
     left, right : ndarray of int64, shape (L,)
         Body indices of each link (left is at smaller x).
-    kind : ndarray of int64, shape (L,)
-        :class:`~granular.laws.contact.LinkKind` code per link.
-    K, n : ndarray, shape (L,)
-        Law coefficient [N/m**n] and exponent [-].
     gap : ndarray, shape (L,)
-        Initial gap [m]: the link carries force only once ``u_l - u_r > gap``.
+        Initial gap [m]: a contact carries force only once ``u_l - u_r > gap`` (bonds
+        ignore it).
     spacing : ndarray, shape (L,)
         Centre-to-centre distance [m] of the bodies at touch (for wave measures).
+    kind : ndarray of int64, shape (L,)
+        Registry code of each link's kind (:mod:`granular.laws.registry`).
+    P : ndarray, shape (L, kp)
+        Per-link law parameters, zero-padded to the widest kind.
+    S0 : ndarray, shape (L, ks)
+        Initial per-link state (ks = 0 when no link carries state).
+    laws : list of Law, optional (constructor only)
+        Instead of ``kind``/``P``/``S0``: one :class:`~granular.laws.contact.Law` per link.
     f_ext : ndarray, shape (B,) or None
         Constant external force [N] (gravity, static precompression). None: off.
     friction_acc : ndarray, shape (B,) or None
@@ -65,33 +71,55 @@ class System:
     v0: np.ndarray
     left: np.ndarray
     right: np.ndarray
-    kind: np.ndarray
-    K: np.ndarray
-    n: np.ndarray
     gap: np.ndarray
     spacing: np.ndarray
+    kind: np.ndarray | None = None
+    P: np.ndarray | None = None
+    S0: np.ndarray | None = None
     f_ext: np.ndarray | None = None
     friction_acc: np.ndarray | None = None
     onsite_rate: np.ndarray | None = None
     dashpot: np.ndarray | None = None
     body_label: list[str] = field(default_factory=list)
     link_label: list[str] = field(default_factory=list)
+    laws: InitVar[list[Law] | None] = None
 
-    def __post_init__(self) -> None:
+    def __post_init__(self, laws: list[Law] | None) -> None:
         self.mass = np.asarray(self.mass, dtype=np.float64)
         b = self.mass.size
         self.u0 = np.asarray(self.u0, dtype=np.float64).copy()
         self.v0 = np.asarray(self.v0, dtype=np.float64).copy()
-        self.left = np.asarray(self.left, dtype=np.int64)
-        self.right = np.asarray(self.right, dtype=np.int64)
-        self.kind = np.asarray(self.kind, dtype=np.int64)
-        for name in ("K", "n", "gap", "spacing"):
-            setattr(self, name, np.asarray(getattr(self, name), dtype=np.float64))
+        self.left = np.asarray(self.left, dtype=np.int64).reshape(-1)
+        self.right = np.asarray(self.right, dtype=np.int64).reshape(-1)
         nl = self.left.size
-        for name, size in (("u0", b), ("v0", b), ("right", nl), ("kind", nl), ("K", nl),
-                           ("n", nl), ("gap", nl), ("spacing", nl)):
+        if laws is not None:
+            if self.kind is not None or self.P is not None:
+                raise ValueError("give either laws or kind/P, not both")
+            if len(laws) != nl:
+                raise ValueError(f"System needs one law per link ({nl}), got {len(laws)}")
+            self.kind, self.P, self.S0 = pack(list(laws))
+        if self.kind is None or self.P is None:
+            raise ValueError("System needs the links' laws (laws=[...] or kind and P)")
+        self.kind = np.asarray(self.kind, dtype=np.int64).reshape(-1)
+        P = np.asarray(self.P, dtype=np.float64)
+        self.P = np.ascontiguousarray(P.reshape(nl, -1) if P.size else np.zeros((nl, 1)))
+        ks = max((registry.kind_of(c).n_state for c in np.unique(self.kind)), default=0)
+        if self.S0 is None:
+            self.S0 = np.zeros((nl, ks))
+        S0 = np.asarray(self.S0, dtype=np.float64)
+        self.S0 = np.ascontiguousarray(S0.reshape(nl, -1) if S0.size else np.zeros((nl, ks)))
+        if self.S0.shape[1] < ks:
+            raise ValueError(f"System.S0 needs {ks} state columns for its link kinds")
+        for name in ("gap", "spacing"):
+            setattr(self, name, np.asarray(getattr(self, name), dtype=np.float64))
+        for name, size in (("u0", b), ("v0", b), ("right", nl), ("kind", nl), ("gap", nl),
+                           ("spacing", nl)):
             if getattr(self, name).shape != (size,):
                 raise ValueError(f"System.{name} must have shape ({size},)")
+        n_kinds = len(registry.kinds())
+        if nl and (self.kind.min() < 0 or self.kind.max() >= n_kinds):
+            raise ValueError(f"System.kind: codes must be in [0, {n_kinds - 1}] (the "
+                             "registered link kinds)")
         for name, size in (("f_ext", b), ("friction_acc", b), ("onsite_rate", b),
                            ("dashpot", nl)):
             arr = getattr(self, name)
@@ -130,31 +158,55 @@ class System:
         """Boolean mask of bodies that respond to forces."""
         return np.isfinite(self.mass)
 
-    def law(self, link: int) -> ContactLaw:
-        """The force law of one link."""
-        return ContactLaw(float(self.K[link]), float(self.n[link]), int(self.kind[link]),
-                          LinkKind.NAMES[int(self.kind[link])])
+    @property
+    def bonded(self) -> np.ndarray:
+        """Boolean mask (L,) of links whose kind is a bond (tension, no gap)."""
+        flags = np.array([k.bonded for k in registry.kinds()], dtype=bool)
+        return flags[self.kind] if self.n_links else np.zeros(0, dtype=bool)
+
+    @property
+    def stateful(self) -> bool:
+        """True when any link's kind carries per-link state."""
+        return any(registry.kind_of(c).n_state > 0 for c in np.unique(self.kind))
+
+    def law(self, link: int) -> Law:
+        """The law of one link (at its initial state)."""
+        k = registry.kind_of(int(self.kind[link]))
+        if k.name == "tabulated":
+            width = 1 + 5 * int(self.P[link, 0])
+        else:
+            width = k.n_params
+        return Law(k.name, tuple(self.P[link, :width]), tuple(self.S0[link, : k.n_state]),
+                   name=k.name)
+
+    def links(self, state: np.ndarray | None = None, dashpot: bool = True):
+        """The link arrays as the kernel's :data:`~granular.numerics.kernel.Links`
+        (``state`` defaults to a copy of ``S0``)."""
+        from granular.numerics.kernel import Links
+
+        S = self.S0.copy() if state is None else state
+        dash = self.dashpot if (dashpot and self.dashpot is not None) else np.zeros(
+            self.n_links)
+        return Links(self.left, self.right, self.kind, self.P, S, self.gap, dash,
+                     np.ascontiguousarray(self.P[:, 0]))
+
+    def _eval(self, u: np.ndarray):
+        from granular.numerics.kernel import eval_links
+
+        return eval_links(np.asarray(u, dtype=np.float64), self.links())
 
     def approach(self, u: np.ndarray) -> np.ndarray:
         """Approach of every link [m], shape (L,), for displacements ``u`` (B,)."""
         d = u[self.left] - u[self.right]
-        bond = self.kind == LinkKind.BOND
-        return np.where(bond, d, d - self.gap)
+        return np.where(self.bonded, d, d - self.gap)
 
     def link_force(self, u: np.ndarray) -> np.ndarray:
-        """Elastic force of every link [N], shape (L,) (reference numpy evaluation)."""
-        d = self.approach(u)
-        bond = self.kind == LinkKind.BOND
-        dp = np.maximum(d, 0.0)
-        return np.where(bond, self.K * d, self.K * dp**self.n)
+        """Elastic force of every link [N], shape (L,), at the initial state."""
+        return self._eval(u)[1]
 
     def potential_energy(self, u: np.ndarray) -> float:
         """Elastic energy of all links plus the potential of ``f_ext`` [J]."""
-        d = self.approach(u)
-        bond = self.kind == LinkKind.BOND
-        dp = np.maximum(d, 0.0)
-        e = np.where(bond, 0.5 * self.K * d * d, self.K * dp ** (self.n + 1.0) / (self.n + 1.0))
-        pe = float(e.sum())
+        pe = float(self._eval(u)[2].sum())
         if self.f_ext is not None:
             pe -= float(np.dot(self.f_ext, u))
         return pe
@@ -166,8 +218,14 @@ class System:
 
     @property
     def dissipative(self) -> bool:
-        """True when any non-conservative term is switched on."""
-        return any(x is not None for x in (self.friction_acc, self.onsite_rate, self.dashpot))
+        """True when any non-conservative term is switched on (friction, damping,
+        dashpots, or a link kind that carries state and dissipates through it)."""
+        return self.stateful or any(
+            x is not None for x in (self.friction_acc, self.onsite_rate, self.dashpot))
+
+    def with_laws(self, laws: list[Law]) -> System:
+        """Copy with other link laws (one per link; same topology and gaps)."""
+        return replace(self, kind=None, P=None, S0=None, laws=list(laws))
 
     def with_initial(self, u0: np.ndarray | None = None, v0: np.ndarray | None = None) -> System:
         """Copy with other initial conditions."""
@@ -216,8 +274,8 @@ def concatenate(systems: list[System]) -> tuple[System, list[slice], list[slice]
         left=np.concatenate([s.left + o for s, o in zip(systems, offs, strict=True)]),
         right=np.concatenate([s.right + o for s, o in zip(systems, offs, strict=True)]),
         kind=np.concatenate([s.kind for s in systems]),
-        K=np.concatenate([s.K for s in systems]),
-        n=np.concatenate([s.n for s in systems]),
+        P=_stack([s.P for s in systems]),
+        S0=_stack([s.S0 for s in systems]),
         gap=np.concatenate([s.gap for s in systems]),
         spacing=np.concatenate([s.spacing for s in systems]),
         f_ext=cat("f_ext", False),
@@ -228,3 +286,14 @@ def concatenate(systems: list[System]) -> tuple[System, list[slice], list[slice]
         link_label=[f"s{k}.{lab}" for k, s in enumerate(systems) for lab in s.link_label],
     )
     return batch, bsl, lsl
+
+
+def _stack(arrs: list[np.ndarray]) -> np.ndarray:
+    """Rows of several (L_i, k_i) arrays, zero-padded to the widest."""
+    width = max(a.shape[1] for a in arrs)
+    out = np.zeros((sum(a.shape[0] for a in arrs), width))
+    r = 0
+    for a in arrs:
+        out[r:r + a.shape[0], : a.shape[1]] = a
+        r += a.shape[0]
+    return out

@@ -1,26 +1,30 @@
-"""Contact laws between neighbouring bodies.
+"""Link laws: a kind from the registry and its per-link parameters.
 
-Every law is a compression-only power law ``F = K * max(delta, 0)**n`` of the approach
-``delta`` [m] (or a bonded spring that also carries tension). The constructors turn
-geometry and elastic constants into ``(K, n)``; the kernel specializes the exponents
-that have a cheap evaluation (n = 3/2, n = 10/9, n = 1 bonded) and uses ``pow``
-otherwise.
+A :class:`Law` is what one link obeys: a registered kind (:mod:`granular.laws.kinds`)
+with its parameters and initial state. The constructors here turn geometry and elastic
+constants into laws: Hertz (Zhang Eqs. 1-4), Palmgren's line contact (Eqs. 16-17), the
+general power law (Eq. 3/45), bonded springs, a tabulated law through calibration
+points (for laws computed by mechanics models) and the elastic-plastic spring.
 
-References: Zhang, Eqs. 1-4 (Hertz), Eqs. 16-17 (Palmgren line contact), Eq. 3/45
-(general power law); Johnson, *Contact Mechanics* (1985), sec. 4.2 (elliptical Hertz
-contact, equivalent radius).
+References: Zhang, Eqs. 1-4, 16-17, 3/45; Johnson, *Contact Mechanics* (1985), sec. 4.2
+(elliptical Hertz contact, equivalent radius); Fritsch & Carlson (1980), monotone
+piecewise cubic interpolation (the tabulated law's slopes, as scipy's PCHIP).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from granular.core.materials import Material
+from granular.laws import registry
+from granular.laws.kinds import N_PALMGREN
 
 __all__ = [
+    "Law",
     "LinkKind",
-    "ContactLaw",
     "effective_modulus",
     "hertz_sphere_sphere",
     "hertz_sphere_flat",
@@ -29,79 +33,132 @@ __all__ = [
     "palmgren_cylinder_flat",
     "power_law",
     "bonded_spring",
+    "tabulated",
+    "elastoplastic",
+    "pack",
 ]
 
 
 class LinkKind:
-    """Integer codes of link kinds, as the kernel dispatches on them."""
+    """Kind codes of the built-in kinds, read from the registry (never written by hand)."""
 
-    POWER = 0  #: compression-only ``K d**n``, any n > 0 (as exp(n log d))
-    HERTZ = 1  #: compression-only ``K d**1.5`` as ``d*sqrt(d)``
-    PALMGREN = 2  #: compression-only ``K d**(10/9)`` (exponent fixed at 10/9)
-    BOND = 3  #: linear spring ``K d``, tension and compression, no gap
+    POWER = registry.code("power")
+    HERTZ = registry.code("hertz")
+    PALMGREN = registry.code("palmgren")
+    BOND = registry.code("bond")
+    TABULATED = registry.code("tabulated")
+    ELASTOPLASTIC = registry.code("elastoplastic")
 
-    NAMES = {POWER: "power", HERTZ: "hertz", PALMGREN: "palmgren", BOND: "bond"}
+
+# exponents of the power-law family, for the K, n view of their laws
+_EXPONENT = {"hertz": 1.5, "palmgren": N_PALMGREN, "bond": 1.0}
 
 
 @dataclass(frozen=True)
-class ContactLaw:
-    """A link force law ``F = K * delta**n`` (compression positive).
+class Law:
+    """The law of one link: a registered kind, its parameters and initial state.
 
     Attributes
     ----------
-    K : float
-        Stiffness coefficient [N / m**n].
-    n : float
-        Exponent [-], > 0.
-    kind : int
-        One of :class:`LinkKind`; chosen from n unless given.
+    kind : str
+        Registry name (``"hertz"``, ``"tabulated"``...).
+    params : tuple of float
+        Per-link parameters, in the kind's column order (see the kind's ``params``).
+    state : tuple of float
+        Initial per-link state (length ``n_state`` of the kind; empty for most).
     name : str
         Human-readable origin, e.g. ``"hertz sphere-sphere"``.
     """
 
-    K: float
-    n: float
-    kind: int
+    kind: str
+    params: tuple[float, ...]
+    state: tuple[float, ...] = ()
     name: str = ""
+    _P: np.ndarray = field(init=False, repr=False, compare=False)
+    _S: np.ndarray = field(init=False, repr=False, compare=False)
 
+    def __post_init__(self) -> None:
+        k = registry.kind_of(registry.code(self.kind))
+        object.__setattr__(self, "params", tuple(float(x) for x in self.params))
+        state = tuple(float(x) for x in self.state) or (0.0,) * k.n_state
+        if len(state) != k.n_state:
+            raise ValueError(f"a {self.kind} law has {k.n_state} state variables, got "
+                             f"{len(state)}")
+        object.__setattr__(self, "state", state)
+        object.__setattr__(self, "_P", np.array([self.params], dtype=np.float64))
+        object.__setattr__(self, "_S", np.array([state or (0.0,)], dtype=np.float64))
+
+    # -- the kind and its codes
+    @property
+    def spec(self) -> registry.LawKind:
+        """The registered :class:`~granular.laws.registry.LawKind`."""
+        return registry.kind_of(self.code)
+
+    @property
+    def code(self) -> int:
+        return registry.code(self.kind)
+
+    @property
+    def bonded(self) -> bool:
+        return self.spec.bonded
+
+    # -- the power-law view (K, n) of the closed-form kinds
+    @property
+    def K(self) -> float:
+        """Coefficient of ``F = K d^n`` [N/m^n] (power-law family only)."""
+        if self.kind not in _EXPONENT and self.kind != "power":
+            raise AttributeError(f"a {self.kind} law has no single coefficient K")
+        return self.params[0]
+
+    @property
+    def n(self) -> float:
+        """Exponent of ``F = K d^n`` (power-law family only)."""
+        if self.kind == "power":
+            return self.params[1]
+        if self.kind not in _EXPONENT:
+            raise AttributeError(f"a {self.kind} law has no single exponent n")
+        return _EXPONENT[self.kind]
+
+    # -- evaluation (reference evaluations through the kind's own functions)
     def force(self, delta: float) -> float:
-        """Force [N] at approach ``delta`` [m] (reference evaluation, not the kernel)."""
-        if self.kind == LinkKind.BOND:
-            return self.K * delta
-        return self.K * max(delta, 0.0) ** self.n
+        """Force [N] at approach ``delta`` [m], at the initial state."""
+        return float(self.spec.force(self._P, self._S, 0, float(delta)))
 
     def energy(self, delta: float) -> float:
-        """Stored elastic energy [J] at approach ``delta`` [m]."""
-        if self.kind == LinkKind.BOND:
-            return 0.5 * self.K * delta * delta
-        return self.K * max(delta, 0.0) ** (self.n + 1.0) / (self.n + 1.0)
+        """Stored energy [J] at approach ``delta`` [m], at the initial state."""
+        return float(self.spec.energy(self._P, self._S, 0, float(delta)))
 
-    def overlap_for_energy(self, energy: float) -> float:
-        """Approach [m] at which the stored energy equals ``energy`` [J]."""
-        if self.kind == LinkKind.BOND:
-            return math.sqrt(2.0 * energy / self.K)
-        return (energy * (self.n + 1.0) / self.K) ** (1.0 / (self.n + 1.0))
+    def tangent_stiffness(self, delta: float) -> float:
+        """Time-step stiffness [N/m] once the approach has reached ``delta`` [m]."""
+        return float(self.spec.stiffness(self._P, self._S, 0, float(delta)))
 
     def overlap_for_force(self, force: float) -> float:
         """Approach [m] that carries ``force`` [N] (static precompression)."""
-        if self.kind == LinkKind.BOND:
-            return force / self.K
-        return (force / self.K) ** (1.0 / self.n)
+        return float(self.spec.approach_for_force(self._P, 0, float(force)))
 
-    def tangent_stiffness(self, delta: float) -> float:
-        """``dF/d delta`` [N/m] at approach ``delta`` [m]."""
-        if self.kind == LinkKind.BOND or self.n == 1.0:
-            return self.K
-        return self.n * self.K * max(delta, 0.0) ** (self.n - 1.0)
+    def overlap_for_energy(self, energy: float) -> float:
+        """Approach [m] at which the stored energy equals ``energy`` [J]."""
+        return float(self.spec.approach_for_energy(self._P, 0, float(energy)))
+
+    @property
+    def valid_approach(self) -> float:
+        """Largest approach [m] the law is calibrated for (inf for closed forms)."""
+        return float(self.spec.valid_approach(self._P, 0))
 
 
-def kind_for_exponent(n: float) -> int:
-    """Kernel specialization for a compression-only exponent."""
-    if n == 1.5:
-        return LinkKind.HERTZ
-    if abs(n - 10.0 / 9.0) < 1e-15:
-        return LinkKind.PALMGREN
-    return LinkKind.POWER
+def pack(laws: list[Law]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per-link arrays of a list of laws: kind codes (L,), parameters P (L, kp) and
+    initial state S (L, ks), zero-padded to the widest law."""
+    L = len(laws)
+    kp = max((len(w.params) for w in laws), default=1)
+    ks = max((len(w.state) for w in laws), default=0)
+    kind = np.array([w.code for w in laws], dtype=np.int64)
+    P = np.zeros((L, max(kp, 1)))
+    S = np.zeros((L, ks))
+    for i, w in enumerate(laws):
+        P[i, : len(w.params)] = w.params
+        S[i, : len(w.state)] = w.state
+    return kind, P, S
 
 
 def effective_modulus(m1: Material, m2: Material | None) -> float:
@@ -115,25 +172,25 @@ def effective_modulus(m1: Material, m2: Material | None) -> float:
     return 1.0 / s
 
 
-def hertz_sphere_sphere(m1: Material, r1: float, m2: Material, r2: float) -> ContactLaw:
+def hertz_sphere_sphere(m1: Material, r1: float, m2: Material, r2: float) -> Law:
     """Two spheres of radii r1, r2 [m]: ``K = (4/3) E* sqrt(R_eff)`` (Zhang Eq. 2).
 
     For identical spheres this is Eq. 4, ``K = E sqrt(2R) / (3 (1 - nu^2))``.
     """
     r_eff = r1 * r2 / (r1 + r2)
     k = 4.0 / 3.0 * effective_modulus(m1, m2) * math.sqrt(r_eff)
-    return ContactLaw(k, 1.5, LinkKind.HERTZ, "hertz sphere-sphere")
+    return Law("hertz", (k,), name="hertz sphere-sphere")
 
 
-def hertz_sphere_flat(m1: Material, r1: float, wall: Material | None) -> ContactLaw:
+def hertz_sphere_flat(m1: Material, r1: float, wall: Material | None) -> Law:
     """Sphere of radius r1 [m] on a flat of ``wall`` material (None: rigid)."""
     k = 4.0 / 3.0 * effective_modulus(m1, wall) * math.sqrt(r1)
-    return ContactLaw(k, 1.5, LinkKind.HERTZ, "hertz sphere-flat")
+    return Law("hertz", (k,), name="hertz sphere-flat")
 
 
 def hertz_sphere_cylinder(
     m_sphere: Material, r_sphere: float, m_cyl: Material, r_cyl: float
-) -> ContactLaw:
+) -> Law:
     """Sphere [radius r_sphere, m] on the curved side of a cylinder [radius r_cyl, m].
 
     The contact is elliptical. Principal relative radii are ``R' = r_s r_c/(r_s + r_c)``
@@ -145,10 +202,10 @@ def hertz_sphere_cylinder(
     r1 = r_sphere * r_cyl / (r_sphere + r_cyl)
     r_e = math.sqrt(r1 * r_sphere)
     k = 4.0 / 3.0 * effective_modulus(m_sphere, m_cyl) * math.sqrt(r_e)
-    return ContactLaw(k, 1.5, LinkKind.HERTZ, "hertz sphere-cylinder side")
+    return Law("hertz", (k,), name="hertz sphere-cylinder side")
 
 
-def palmgren_cylinders(m1: Material, m2: Material | None, length: float) -> ContactLaw:
+def palmgren_cylinders(m1: Material, m2: Material | None, length: float) -> Law:
     """Parallel cylinders of length ``length`` [m] in line contact (Zhang Eqs. 16-17).
 
     ``F = E' l^(8/9) delta^(10/9) / 2.81`` with ``E' = 2 E*``; for identical materials
@@ -157,20 +214,100 @@ def palmgren_cylinders(m1: Material, m2: Material | None, length: float) -> Cont
     """
     e_pair = 2.0 * effective_modulus(m1, m2)
     k = e_pair * length ** (8.0 / 9.0) / 2.81
-    return ContactLaw(k, 10.0 / 9.0, LinkKind.PALMGREN, "palmgren line contact")
+    return Law("palmgren", (k,), name="palmgren line contact")
 
 
-def palmgren_cylinder_flat(m1: Material, wall: Material | None, length: float) -> ContactLaw:
+def palmgren_cylinder_flat(m1: Material, wall: Material | None, length: float) -> Law:
     """Cylinder on a flat wall: the Palmgren law with the wall as the partner."""
     law = palmgren_cylinders(m1, wall, length)
-    return ContactLaw(law.K, law.n, law.kind, "palmgren cylinder-flat")
+    return Law(law.kind, law.params, name="palmgren cylinder-flat")
 
 
-def power_law(k: float, n: float, name: str = "power law") -> ContactLaw:
+def power_law(k: float, n: float, name: str = "power law") -> Law:
     """General compression-only ``F = k delta^n`` (Zhang Eq. 3 / Eq. 45), any n > 0."""
-    return ContactLaw(float(k), float(n), kind_for_exponent(float(n)), name)
+    n = float(n)
+    if n == 1.5:
+        return Law("hertz", (float(k),), name=name)
+    if abs(n - N_PALMGREN) < 1e-15:
+        return Law("palmgren", (float(k),), name=name)
+    return Law("power", (float(k), n), name=name)
 
 
-def bonded_spring(k: float, name: str = "bonded spring") -> ContactLaw:
+def bonded_spring(k: float, name: str = "bonded spring") -> Law:
     """Linear spring that carries tension and compression, ``F = k delta``."""
-    return ContactLaw(float(k), 1.0, LinkKind.BOND, name)
+    return Law("bond", (float(k),), name=name)
+
+
+def tabulated(approach: np.ndarray, force: np.ndarray, name: str = "tabulated law") -> Law:
+    """Monotone law through calibration points ``(approach_i, force_i)``.
+
+    The force between the points is the shape-preserving cubic Hermite interpolant of
+    Fritsch and Carlson (the slopes of scipy's ``PchipInterpolator``), so a monotone
+    table gives a monotone law with no overshoot; the stored energy is the exact
+    integral of that cubic and the tangent stiffness its derivative. Beyond the last
+    point the force continues linearly with the end slope; the last approach is the
+    calibrated range (``Law.valid_approach``), and runs record links that exceed it.
+
+    Parameters
+    ----------
+    approach : array, shape (m,)
+        Approaches [m], strictly increasing, the first 0 (m >= 2).
+    force : array, shape (m,)
+        Forces [N], non-decreasing, the first 0.
+    """
+    from scipy.interpolate import PchipInterpolator
+
+    x = np.asarray(approach, dtype=float).ravel()
+    y = np.asarray(force, dtype=float).ravel()
+    if x.size != y.size or x.size < 2:
+        raise ValueError("a tabulated law needs at least 2 points, as many forces as "
+                         "approaches")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        raise ValueError("tabulated law: approaches and forces must be finite")
+    if x[0] != 0.0 or y[0] != 0.0:
+        raise ValueError("tabulated law: the first point must be (0 m, 0 N)")
+    if np.any(np.diff(x) <= 0):
+        raise ValueError("tabulated law: approaches must be strictly increasing")
+    if np.any(np.diff(y) < 0):
+        raise ValueError("tabulated law: forces must be non-decreasing (a monotone law)")
+    if x.size == 2:
+        s = np.full(2, (y[1] - y[0]) / (x[1] - x[0]))
+    else:
+        s = PchipInterpolator(x, y).derivative()(x)
+    s = np.maximum(s, 0.0)
+    h = np.diff(x)
+    # exact integral of the cubic over each interval: h (y0 + y1)/2 + h^2 (s0 - s1)/12
+    seg = h * (y[:-1] + y[1:]) / 2.0 + h**2 * (s[:-1] - s[1:]) / 12.0
+    E = np.concatenate([[0.0], np.cumsum(seg)])
+    # largest slope of the cubic on each interval: at its ends or where p'' = 0
+    smax = np.maximum(s[:-1], s[1:])
+    for i in range(h.size):
+        a = 6.0 * (y[i] - y[i + 1]) / h[i] + 3.0 * (s[i] + s[i + 1])  # p' = a t^2 + b t + c
+        b = -6.0 * (y[i] - y[i + 1]) / h[i] - 4.0 * s[i] - 2.0 * s[i + 1]
+        if a < 0.0:
+            t = -b / (2.0 * a)
+            if 0.0 < t < 1.0:
+                smax[i] = max(smax[i], a * t * t + b * t + s[i])
+    M = np.concatenate([[s[0]], np.maximum.accumulate(smax)])
+    params = np.concatenate([[float(x.size)], x, y, s, E, M])
+    return Law("tabulated", tuple(params), name=name)
+
+
+def elastoplastic(k: float, yield_compression: float, yield_tension: float | None = None,
+                  hardening: float = 0.0, name: str = "elastic-plastic spring") -> Law:
+    """Bilinear elastic-plastic bond with kinematic hardening.
+
+    Parameters
+    ----------
+    k : float
+        Elastic stiffness [N/m], > 0.
+    yield_compression, yield_tension : float
+        Yield forces [N], > 0 (tension defaults to the compression value).
+    hardening : float
+        Stiffness after yield k_h [N/m], 0 <= k_h < k.
+    """
+    fyt = yield_compression if yield_tension is None else yield_tension
+    if not (k > 0 and yield_compression > 0 and fyt > 0 and 0 <= hardening < k):
+        raise ValueError("elastoplastic: need k > 0, yield forces > 0 and 0 <= k_h < k")
+    return Law("elastoplastic", (float(k), float(yield_compression), float(fyt),
+                                 float(hardening)), name=name)

@@ -1,8 +1,10 @@
 """Running a :class:`~granular.core.system.System`: time step, checks, and the two integrators.
 
-``run`` is the production path (numba velocity Verlet, :func:`granular.numerics.kernel.verlet`).
-``run_reference`` integrates the same right-hand side with scipy's DOP853 for tests and
-the numerics study.
+``run`` is the production path (numba velocity Verlet, :mod:`granular.numerics.kernel`),
+integrated in chunks of about :data:`CHUNK_SECONDS` of wall time so that interrupts
+and progress reports come promptly. :func:`granular.numerics.reference.run_reference`
+integrates the same right-hand side with scipy's solvers for tests and the numerics
+study; :mod:`granular.numerics.batch` runs many independent chains in one call.
 
 Time step
 ---------
@@ -32,17 +34,22 @@ from __future__ import annotations
 
 import math
 import time as _time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from granular.core.errors import RunRefused
 from granular.core.system import System
-from granular.laws.contact import LinkKind
 from granular.numerics import kernel
 
-__all__ = ["Numerics", "Record", "RunResult", "choose_dt", "run", "run_reference",
-           "stability_limit"]
+__all__ = ["Numerics", "Record", "RunResult", "choose_dt", "run", "stability_limit",
+           "CHUNK_SECONDS"]
+
+#: Wall time [s] that one kernel call (a chunk of steps) aims at: an interrupt, a
+#: signal handler or a progress report takes effect between chunks.
+CHUNK_SECONDS = 0.2
+_FIRST_CHUNK = 4096  # steps of the first chunk, before the kernel's speed is known
 
 
 @dataclass(frozen=True)
@@ -143,6 +150,10 @@ class RunResult:
         Final state.
     impulse : ndarray (B,)
         Impulse received by each kinematic body [N s] (0 for mobile ones).
+    dmax : ndarray (L,)
+        Largest approach of each link [m].
+    state : ndarray (L, ks)
+        Final per-link state of state-carrying kinds (e.g. plastic deformation [m]).
     dt, dt_crit, stability_margin, energy_error : float
         ``energy_error`` is ``max_t |E(t) - E(0)|`` over the dynamic energy
         ``max_t [KE + |PE - PE(0)|] + max_t |W_input|``.
@@ -169,6 +180,7 @@ class RunResult:
     v: np.ndarray
     impulse: np.ndarray
     dmax: np.ndarray
+    state: np.ndarray
     dt: float
     dt_crit: float
     stability_margin: float
@@ -196,14 +208,22 @@ class RunResult:
         scale = max(abs(p0), abs(p1), float(np.sum(np.abs(self.impulse))), 1e-300)
         return abs(balance) / scale
 
+    @property
+    def beyond_range(self) -> np.ndarray:
+        """Links (indices) whose largest approach exceeded their law's calibrated
+        range (``Law.valid_approach``; only tabulated laws have a finite one)."""
+        s = self.system
+        valid = np.array([s.law(l).valid_approach if np.isfinite(self.dmax[l]) else np.inf
+                          for l in range(s.n_links)]) if s.n_links else np.zeros(0)
+        return np.flatnonzero(self.dmax > valid)
+
 
 def _energy_available(s: System) -> float:
+    """Initial kinetic + stored energy, plus ``2 m v^2`` per moving kinematic body
+    (``m`` the largest mobile mass) [J]."""
     mob = s.mobile
     e = 0.5 * float(np.sum(s.mass[mob] * s.v0[mob] ** 2))
-    d0 = s.approach(s.u0)
-    dp = np.where(s.kind == LinkKind.BOND, d0, np.maximum(d0, 0.0))
-    e += float(np.sum(np.where(s.kind == LinkKind.BOND, 0.5 * s.K * dp**2,
-                               s.K * dp ** (s.n + 1.0) / (s.n + 1.0))))
+    e += float(np.sum(s._eval(s.u0)[2]))
     if np.any(~mob) and np.any(mob):
         mref = float(np.max(s.mass[mob]))
         e += float(np.sum(2.0 * mref * s.v0[~mob] ** 2))
@@ -211,15 +231,17 @@ def _energy_available(s: System) -> float:
 
 
 def stability_limit(s: System, d: np.ndarray, soft_floor: bool = True,
-                    inv_mass: np.ndarray | None = None) -> float:
-    """Verlet limit ``2/w_max`` [s] with tangent stiffnesses at approaches ``d`` (L,).
+                    inv_mass: np.ndarray | None = None, state: np.ndarray | None = None
+                    ) -> float:
+    """Verlet limit ``2/w_max`` [s] with the links' time-step stiffnesses at approaches
+    ``d`` (L,).
 
     See :func:`granular.numerics.kernel.stability_dt`; with a dashpot the limit is
     ``2 / (w_max + lam_c)``, ``lam_c = max_i inv_mass_i sum_l 2 c_l``.
     """
     inv_m = s.inv_mass if inv_mass is None else inv_mass
-    dt = kernel.stability_dt(s.left, s.right, s.kind, s.K, s.n,
-                             np.asarray(d, dtype=np.float64), inv_m, soft_floor)
+    dt = kernel.stability_dt(s.links(state), np.asarray(d, dtype=np.float64), inv_m,
+                             soft_floor)
     if s.dashpot is not None:
         cl = np.bincount(s.left, 2.0 * s.dashpot, s.n_bodies) + np.bincount(
             s.right, 2.0 * s.dashpot, s.n_bodies)
@@ -235,19 +257,11 @@ def stability_limit(s: System, d: np.ndarray, soft_floor: bool = True,
 def choose_dt(s: System, duration: float, numerics: Numerics,
               inv_mass: np.ndarray | None = None) -> tuple[float, float]:
     """Time step [s] and its a-priori stability limit [s] for a scene."""
-    e = _energy_available(s)
-    d0 = s.approach(s.u0)
-    bond = s.kind == LinkKind.BOND
-    dp = np.where(bond, d0, np.maximum(d0, 0.0))
-    e0 = np.where(bond, 0.5 * s.K * dp**2, s.K * dp ** (s.n + 1.0) / (s.n + 1.0))
     # largest approach each link could reach if all the energy went into it, plus twice
     # the static approach under all external forces at once (gravity, precompression:
     # work they do as the chain moves is not in the initial energy)
-    et = e + e0
-    bound = np.where(bond, np.sqrt(2.0 * et / s.K), (et * (s.n + 1.0) / s.K) ** (1.0 / (s.n + 1.0)))
-    if s.f_ext is not None:
-        f_tot = float(np.sum(np.abs(s.f_ext[s.mobile])))
-        bound = bound + 2.0 * np.where(bond, f_tot / s.K, (f_tot / s.K) ** (1.0 / s.n))
+    f_tot = float(np.sum(np.abs(s.f_ext[s.mobile]))) if s.f_ext is not None else 0.0
+    bound = kernel.approach_bound(s.links(), s.u0, _energy_available(s), f_tot)
     dt_crit = stability_limit(s, bound, inv_mass=inv_mass)
     dt_crit /= float(np.max(np.abs(numerics.substeps())))
     if numerics.dt is not None:
@@ -266,8 +280,12 @@ def _index(sel, size: int) -> np.ndarray:
     return np.asarray(sel, dtype=np.int64).reshape(-1)
 
 
+Progress = Callable[[int, int], None]
+
+
 def run(s: System, duration: float, record: Record | None = None,
-        numerics: Numerics | None = None, check: bool = True) -> RunResult:
+        numerics: Numerics | None = None, check: bool = True,
+        progress: Progress | None = None) -> RunResult:
     """Integrate ``s`` for ``duration`` seconds with velocity Verlet.
 
     Parameters
@@ -281,6 +299,10 @@ def run(s: System, duration: float, record: Record | None = None,
     check : bool
         Refuse (raise :class:`~granular.core.errors.RunRefused`) a run whose stability
         margin or energy error is out of bounds. Only tests of the checks turn it off.
+    progress : callable, optional
+        ``progress(steps_done, steps_total)``, called between chunks of about
+        :data:`CHUNK_SECONDS` of kernel time (an exception it raises stops the run).
+        KeyboardInterrupt and signal handlers take effect between chunks too.
 
     Returns
     -------
@@ -292,10 +314,11 @@ def run(s: System, duration: float, record: Record | None = None,
         raise ValueError(f"duration must be finite and > 0 s, got {duration!r}")
     if numerics.order != 2 and s.dissipative:
         raise ValueError("numerics.order 4 needs a conservative system (no friction, "
-                         "damping or dashpot): its negative substep would run them backwards")
+                         "damping, dashpot or state-carrying link): its negative substep "
+                         "would run them backwards")
     inv_m = s.inv_mass
     dt, dt_crit0 = choose_dt(s, duration, numerics, inv_m)
-    res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m)
+    res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress)
     refined = 0
     while (check and numerics.dt is None and refined < numerics.refinements
            and res.stability_margin >= numerics.min_stability_margin
@@ -303,7 +326,7 @@ def run(s: System, duration: float, record: Record | None = None,
            and res.energy_error > numerics.energy_tolerance):
         # Verlet's energy error scales as dt^2: take the step the measured error asks for
         dt = res.dt * min(0.5, 0.8 * math.sqrt(numerics.energy_tolerance / res.energy_error))
-        res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m)
+        res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress)
         refined += 1
     res.refinements = refined
     if check:
@@ -322,8 +345,23 @@ def run(s: System, duration: float, record: Record | None = None,
     return res
 
 
+def _flags(s: System, nsteps: int) -> kernel.Flags:
+    return kernel.Flags(s.f_ext is not None, s.friction_acc is not None,
+                        s.onsite_rate is not None, s.dashpot is not None, s.stateful,
+                        kernel.link_layout(s.left, s.right, s.kind, s.n_bodies))
+
+
+def _bodies(s: System, inv_m: np.ndarray) -> kernel.Bodies:
+    z = np.zeros(s.n_bodies)
+    return kernel.Bodies(np.where(np.isfinite(s.mass), s.mass, 0.0), inv_m,
+                         s.f_ext if s.f_ext is not None else z,
+                         s.friction_acc if s.friction_acc is not None else z,
+                         s.onsite_rate if s.onsite_rate is not None else z)
+
+
 def _integrate(s: System, duration: float, record: Record, numerics: Numerics, dt: float,
-               dt_crit0: float, inv_m: np.ndarray) -> RunResult:
+               dt_crit0: float, inv_m: np.ndarray, progress: Progress | None = None
+               ) -> RunResult:
     """One kernel run at step ``dt`` (rounded to fit ``duration``), without the checks."""
     subs = numerics.substeps()
     steps_f = math.ceil(duration / dt - 1e-9)
@@ -349,148 +387,67 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
                          f"GiB ({nrec} samples x {width} columns), above "
                          f"numerics.max_record_bytes: raise record.interval or record fewer "
                          "particles and contacts")
-    out_F = np.zeros((nrec, links.size) if rec_F else (0, 0))
-    out_v = np.zeros((nrec, bodies.size) if rec_v else (0, 0))
-    out_u = np.zeros((nrec, bodies.size) if rec_u else (0, 0))
-    out_t = np.zeros(nrec)
-    out_E = np.zeros((nchk, 5))
-    peakF = np.zeros(links.size)
-    peakF_t = np.zeros(links.size)
-    peakV = np.zeros(bodies.size)
-    peakV_t = np.zeros(bodies.size)
-    dmax = np.full(s.n_links, -np.inf)
-    impulse = np.zeros(s.n_bodies)
+    Rc = kernel.Rec(every, links, bodies, rec_F, rec_v, rec_u,
+                    np.zeros((nrec, links.size) if rec_F else (0, 0)),
+                    np.zeros((nrec, bodies.size) if rec_v else (0, 0)),
+                    np.zeros((nrec, bodies.size) if rec_u else (0, 0)),
+                    np.zeros(nrec), chk, np.zeros((nchk, 5)))
+    Pk = kernel.Peaks(links, bodies, np.zeros(links.size), np.zeros(links.size),
+                      np.zeros(bodies.size), np.zeros(bodies.size),
+                      np.full(s.n_links, -np.inf), np.zeros(s.n_bodies))
+    nb_, nl = s.n_bodies, s.n_links
+    W = kernel.Work(np.zeros(nl), np.zeros(nb_), np.zeros(nb_), np.zeros(nb_),
+                    np.zeros(links.size), np.zeros(links.size), np.zeros(bodies.size),
+                    np.zeros(bodies.size), np.zeros(3), np.zeros(2, dtype=np.int64))
     u = s.u0.copy()
     v = s.v0.copy()
-    mass = np.where(np.isfinite(s.mass), s.mass, 0.0)
+    B = _bodies(s, inv_m)
+    Lk = s.links()
+    Fl = _flags(s, nsteps)
     kin = np.flatnonzero(inv_m == 0.0).astype(np.int64)
-    z_b = np.zeros(s.n_bodies)
-    z_l = np.zeros(s.n_links)
     t0 = _time.perf_counter()
-    status, steps, w_diss, w_in = kernel.verlet(
-        u, v, mass, inv_m, s.left, s.right, s.kind, s.K, s.n, s.gap,
-        s.f_ext if s.f_ext is not None else z_b, s.f_ext is not None,
-        s.friction_acc if s.friction_acc is not None else z_b, s.friction_acc is not None,
-        s.onsite_rate if s.onsite_rate is not None else z_b, s.onsite_rate is not None,
-        s.dashpot if s.dashpot is not None else z_l, s.dashpot is not None,
-        dt, nsteps, kin, subs, kernel.link_layout(s.left, s.right, s.kind, s.n_bodies),
-        every, links, bodies, rec_F, rec_v, rec_u, out_F, out_v, out_u, out_t,
-        chk, out_E, links, bodies, peakF, peakF_t, peakV, peakV_t, dmax, impulse)
+    kernel.start(u, v, B, Lk, Fl, kin, Rc, Pk, W)
+    done = 0
+    chunk = min(nsteps, _FIRST_CHUNK)
+    status = 0
+    while done < nsteps:
+        upto = min(nsteps, done + chunk)
+        tc = _time.perf_counter()
+        status, step = kernel.advance(u, v, B, Lk, Fl, dt, subs, kin, done, upto, Rc, Pk, W)
+        el = _time.perf_counter() - tc
+        if status != 0:
+            raise RunRefused(f"state became non-finite at step {step} of {nsteps} "
+                             f"(dt = {dt:.3e} s): the run is unstable")
+        # size the next chunk to the measured speed (at most 8x the last one)
+        chunk = int(max(256, min(8 * chunk, CHUNK_SECONDS * (upto - done) / max(el, 1e-9))))
+        done = upto
+        if progress is not None and done < nsteps:
+            progress(done, nsteps)
+    kernel.finish(Pk, W, nsteps * dt)
     wall = _time.perf_counter() - t0
-    if status != 0:
-        raise RunRefused(f"state became non-finite at step {steps} of {nsteps} "
-                         f"(dt = {dt:.3e} s): the run is unstable")
+    out_E = Rc.out_E
     # final energy sample (the last check may fall before the end)
-    ke, pe = kernel.energies(u, v, mass, inv_m, s.left, s.right, s.kind, s.K, s.n, s.gap,
-                             s.f_ext if s.f_ext is not None else z_b, s.f_ext is not None)
+    ke, pe = kernel.energies(u, v, B, Lk, Fl.use_ext)
     if nsteps % chk != 0:
-        out_E = np.vstack([out_E, [[nsteps * dt, ke, pe, w_diss, w_in]]])
+        out_E = np.vstack([out_E, [[nsteps * dt, ke, pe, W.acc[0], W.acc[1]]]])
     total = out_E[:, 1] + out_E[:, 2] + out_E[:, 3] - out_E[:, 4]
     # the dynamic energy: static stored energy (precompression, gravity) would dilute
     # the error by the ratio of static to impact energy
     scale = float(np.max(out_E[:, 1] + np.abs(out_E[:, 2] - out_E[0, 2]))
                   + np.max(np.abs(out_E[:, 4])))
     energy_error = float(np.max(np.abs(total - total[0]))) / scale if scale > 0 else 0.0
+    dmax = Pk.dmax
     # links that never closed carry no stiffness during the run
-    dt_crit = stability_limit(s, np.maximum(dmax, 0.0), soft_floor=False,
-                              inv_mass=inv_m) / float(np.max(np.abs(subs)))
-    dt_crit = min(dt_crit, dt_crit0) if np.any(s.n < 1.0) else dt_crit
+    dt_crit = stability_limit(s, np.maximum(dmax, 0.0), soft_floor=False, inv_mass=inv_m,
+                              state=Lk.S) / float(np.max(np.abs(subs)))
+    if kernel.any_softening(Lk):
+        # softening laws are stiffest at first touch: keep the a-priori floor
+        dt_crit = min(dt_crit, dt_crit0)
     return RunResult(
-        system=s, time=out_t, links=links, bodies=bodies,
-        contact_force=out_F if rec_F else None, velocity=out_v if rec_v else None,
-        displacement=out_u if rec_u else None,
-        peak_force=peakF, peak_force_time=peakF_t, peak_velocity=peakV,
-        peak_velocity_time=peakV_t, energy=out_E, u=u, v=v, impulse=impulse, dmax=dmax,
-        dt=dt, dt_crit=dt_crit, stability_margin=dt_crit / dt, energy_error=energy_error,
-        nsteps=nsteps, wall_time=wall, numerics=numerics)
-
-
-@dataclass
-class ReferenceResult:
-    """Output of :func:`run_reference`.
-
-    Attributes
-    ----------
-    sol : scipy OdeResult
-        ``sol.t`` (R,), ``sol.y`` (2B, R): displacements then velocities.
-    peak_force : ndarray (nl,)
-        Largest force of each requested link [N], located by event detection on the
-        link's closing rate ``v_l - v_r`` (a maximum of a compression-only force).
-    peak_force_time : ndarray (nl,)
-    nfev : int
-    wall_time : float
-    """
-
-    sol: object
-    peak_force: np.ndarray
-    peak_force_time: np.ndarray
-    nfev: int
-    wall_time: float
-
-
-def run_reference(s: System, duration: float, links: list[int] | None = None,
-                  rtol: float = 1e-12, atol: float | None = None,
-                  t_eval: np.ndarray | None = None) -> ReferenceResult:
-    """Integrate the same right-hand side with ``scipy.integrate.solve_ivp`` (DOP853).
-
-    Friction is non-smooth and is not supported here.
-
-    Parameters
-    ----------
-    links : list of int, optional
-        Links whose force maxima are located (default: all).
-    rtol, atol : float
-        Tolerances; atol defaults to rtol times the scale of the state.
-    """
-    from scipy.integrate import solve_ivp
-
-    if s.friction_acc is not None:
-        raise ValueError("run_reference does not integrate Coulomb friction")
-    B = s.n_bodies
-    inv_m = s.inv_mass
-    z_b = np.zeros(B)
-    z_l = np.zeros(s.n_links)
-    F = np.zeros(s.n_links)
-    f = np.zeros(B)
-    fd = np.zeros(B)
-    dm = np.zeros(s.n_links)
-    f_ext = s.f_ext if s.f_ext is not None else z_b
-    dash = s.dashpot if s.dashpot is not None else z_l
-    onsite = s.onsite_rate if s.onsite_rate is not None else z_b
-
-    def rhs(_t: float, y: np.ndarray) -> np.ndarray:
-        u = y[:B]
-        v = y[B:]
-        kernel.link_forces(u, v, s.left, s.right, s.kind, s.K, s.n, s.gap, f_ext,
-                           s.f_ext is not None, dash, s.dashpot is not None, F, f, fd, dm)
-        a = (f + (fd if s.dashpot is not None else 0.0)) * inv_m - onsite * v * (inv_m > 0)
-        return np.concatenate([v, a])
-
-    links = list(range(s.n_links)) if links is None else list(links)
-    events = []
-    for l in links:
-        i, j = int(s.left[l]), int(s.right[l])
-
-        def ev(_t, y, i=i, j=j):
-            return y[B + i] - y[B + j]
-
-        ev.direction = -1.0
-        events.append(ev)
-    y0 = np.concatenate([s.u0, s.v0])
-    vscale = max(float(np.max(np.abs(s.v0))), 1e-30)
-    if atol is None:
-        atol = rtol * vscale * duration
-    t0 = _time.perf_counter()
-    sol = solve_ivp(rhs, (0.0, duration), y0, method="DOP853", rtol=rtol, atol=atol,
-                    events=events, t_eval=t_eval, dense_output=False)
-    wall = _time.perf_counter() - t0
-    pk = np.zeros(len(links))
-    pkt = np.zeros(len(links))
-    for k, l in enumerate(links):
-        for te, ye in zip(sol.t_events[k], sol.y_events[k], strict=True):
-            Fv = s.link_force(ye[:B])[l]
-            if Fv > pk[k]:
-                pk[k] = Fv
-                pkt[k] = te
-    return ReferenceResult(sol=sol, peak_force=pk, peak_force_time=pkt, nfev=int(sol.nfev),
-                           wall_time=wall)
+        system=s, time=Rc.out_t, links=links, bodies=bodies,
+        contact_force=Rc.out_F if rec_F else None, velocity=Rc.out_v if rec_v else None,
+        displacement=Rc.out_u if rec_u else None,
+        peak_force=Pk.F, peak_force_time=Pk.F_t, peak_velocity=Pk.V,
+        peak_velocity_time=Pk.V_t, energy=out_E, u=u, v=v, impulse=Pk.impulse, dmax=dmax,
+        state=Lk.S, dt=dt, dt_crit=dt_crit, stability_margin=dt_crit / dt,
+        energy_error=energy_error, nsteps=nsteps, wall_time=wall, numerics=numerics)

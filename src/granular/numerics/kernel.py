@@ -1,34 +1,64 @@
-"""Numba kernels: link forces, energies and the velocity-Verlet loop.
+"""Numba kernels: link forces, energies, the time-step bound and the velocity-Verlet loop.
 
-:func:`link_forces` (any topology) serves both integrators, the Verlet loop here and
-the scipy reference in :mod:`granular.numerics.integrate`, so they integrate the same
-right-hand side; the Verlet loop also has faster loops for plain chains
-(:func:`link_layout`), tested to give the same run.
+Every law comes from the registry (:mod:`granular.laws.registry`): the kernel calls
+its generated dispatch functions (``law.force(kind, P, S, l, d)`` ...) and never names
+a kind, except the all-Hertz plain chain, whose loop is written out for speed and
+checked against the dispatch by the tests.
 
-Optional physics terms are switched by boolean arguments that are tested once per
-step around their own loops: a scene that does not use a term pays one predictable
-branch per step for it, nothing per body or link (measured in ``benchmarks/``).
+The arrays travel in a few named tuples (numba types them field by field):
 
-Link kinds dispatch inside the link loop on an integer code; in a homogeneous chain
-the branch is always the same and predicted. The cost of the power law dominates the
-loop: Hertz is ``d*sqrt(d)`` (~2 ns), every other exponent ``exp(n log d)`` (~7 ns).
+* :data:`Bodies` ``(mass, inv_mass, f_ext, fric, onsite)``, float64[B] each;
+* :data:`Links` ``(left, right, kind, P, S, gap, dash, K0)``: bodies int64[L], kind
+  codes int64[L], parameters P float64[L, kp], state S float64[L, ks] (committed at
+  full steps), gap and dashpot float64[L], and K0 = P[:, 0] contiguous for the Hertz
+  loop;
+* :data:`Flags` ``(use_ext, use_fric, use_onsite, use_dash, stateful, layout)``:
+  optional terms are tested once per step around their own loops, so a scene that
+  does not use one pays one predictable branch per step, nothing per body or link;
+* :data:`Rec` (time series and energy samples), :data:`Peaks` (maxima tracked every
+  step, largest approach, impulses) and :data:`Work` (what a run carries from one
+  chunk of steps to the next).
+
+A run is :func:`start`, then :func:`advance` over consecutive chunks of steps (the
+driver in :mod:`granular.numerics.integrate` sizes them so that an interrupt or a
+progress report comes every fraction of a second), then :func:`finish`.
 """
 
 from __future__ import annotations
 
 import math
+import os
+from collections import namedtuple
+from pathlib import Path
 
 import numba as nb
 import numpy as np
 
-__all__ = ["link_forces", "chain_forces", "link_layout", "energies", "verlet",
-           "stability_dt"]
+from granular.laws import registry
 
-# Keep in sync with contact.LinkKind (numba needs plain module-level ints).
-POWER = 0
-HERTZ = 1
-PALMGREN = 2
-BOND = 3
+__all__ = ["Bodies", "Links", "Flags", "Rec", "Peaks", "Work", "law", "link_forces",
+           "chain_forces", "link_layout", "energies", "start", "advance", "finish",
+           "stability_dt", "approach_bound", "eval_links", "any_softening", "GENERAL", "CHAIN",
+           "CHAIN_HERTZ"]
+
+law = registry.dispatch()
+_force = law.force
+_energy = law.energy
+_stiffness = law.stiffness
+_update = law.update
+_bonded = law.bonded
+_n_state = law.n_state
+_softening = law.softening
+_d_energy = law.approach_for_energy
+_d_force = law.approach_for_force
+_HERTZ = law.codes["hertz"]
+
+Bodies = namedtuple("Bodies", "mass inv_mass f_ext fric onsite")
+Links = namedtuple("Links", "left right kind P S gap dash K0")
+Flags = namedtuple("Flags", "use_ext use_fric use_onsite use_dash stateful layout")
+Rec = namedtuple("Rec", "every links bodies F v u out_F out_v out_u out_t chk_every out_E")
+Peaks = namedtuple("Peaks", "links bodies F F_t V V_t dmax impulse")
+Work = namedtuple("Work", "F f fd vstar D1 R1 V1 A1 acc cnt")
 
 # Link layouts (see link_layout)
 GENERAL = 0
@@ -49,7 +79,7 @@ def link_layout(left: np.ndarray, right: np.ndarray, kind: np.ndarray, n_bodies:
     if L == 0 or L + 1 != n_bodies or not (np.array_equal(left, np.arange(L)) and
                                            np.array_equal(right, np.arange(1, L + 1))):
         return GENERAL
-    if np.all(kind == HERTZ):
+    if np.all(kind == _HERTZ):
         return CHAIN_HERTZ
     # the called gather routine pays off only for long chains (measured: 1.9e8 against
     # 3.4e8 particle-steps/s at L = 31, 4.1e8 against 3.7e8 at L = 71)
@@ -57,52 +87,31 @@ def link_layout(left: np.ndarray, right: np.ndarray, kind: np.ndarray, n_bodies:
 
 
 @nb.njit(cache=True, inline="always")
-def _law(kind: int, K: float, n: float, d: float) -> float:
-    """Force of one link at approach d (gap already subtracted for contacts)."""
-    if kind == HERTZ:
-        dp = max(d, 0.0)
-        return K * dp * math.sqrt(dp)
-    elif kind == BOND:
-        return K * d
-    elif d > 0.0:
-        # exp(n log d) costs ~7 ns against ~8 ns for libm pow and ~23 ns for
-        # d*cbrt(cbrt(d)) (measured, numba 0.68): Palmgren takes the same route
-        if kind == PALMGREN:
-            return K * d * math.exp(math.log(d) * (1.0 / 9.0))
-        return K * math.exp(n * math.log(d))
-    return 0.0
-
-
-@nb.njit(cache=True, inline="always")
-def _approach(u, left, right, kind, gap, l):
+def _approach(u, Lk, l):
     """Approach of link l [m]: compression > 0, net of the gap for contacts."""
-    d = u[left[l]] - u[right[l]]
-    if kind[l] != BOND:
-        d -= gap[l]
+    d = u[Lk.left[l]] - u[Lk.right[l]]
+    if not _bonded(Lk.kind[l]):
+        d -= Lk.gap[l]
     return d
 
 
 @nb.njit(cache=True)
-def link_forces(u, v, left, right, kind, K, n, gap, f_ext, use_ext, dashpot, use_dash,
-                F, f, fd, dmax, track=True):
-    """Evaluate all link forces and accumulate them on the bodies.
+def link_forces(u, v, B, Lk, use_ext, use_dash, F, f, fd, dmax, track):
+    """Evaluate all link forces and accumulate them on the bodies (any topology).
 
     Parameters
     ----------
     u, v : float64[B]
         Displacements [m] and velocities [m/s] (v is used by the dashpot only).
-    left, right, kind : int64[L]
-    K, n, gap : float64[L]
-    f_ext : float64[B]
-        Constant external force [N]; read only when ``use_ext``.
-    dashpot : float64[L]
-        Dashpot coefficient [N s/m]; read only when ``use_dash``.
+    B, Lk : Bodies, Links
+    use_ext, use_dash : bool
+        Add the constant external force; evaluate the dashpot.
     F : float64[L]
         Out: elastic link force [N], compression positive.
     f : float64[B]
         Out: elastic + external force on each body [N].
     fd : float64[B]
-        Out: dashpot force on each body [N] (zeroed only when ``use_dash``).
+        Out: dashpot force on each body [N] (written only when ``use_dash``).
     dmax : float64[L]
         In/out: largest approach seen per link [m] (for the stability margin).
     track : bool
@@ -113,65 +122,55 @@ def link_forces(u, v, left, right, kind, K, n, gap, f_ext, use_ext, dashpot, use
         f[i] = 0.0
     if use_ext:
         for i in range(nb_):
-            f[i] = f_ext[i]
-    for l in range(left.size):
-        i = left[l]
-        j = right[l]
-        k = kind[l]
-        d = u[i] - u[j]
-        if k != BOND:
-            d -= gap[l]
-        Fl = _law(k, K[l], n[l], d)
+            f[i] = B.f_ext[i]
+    for l in range(Lk.left.size):
+        i = Lk.left[l]
+        j = Lk.right[l]
+        d = _approach(u, Lk, l)
+        Fl = _force(Lk.kind[l], Lk.P, Lk.S, l, d)
         F[l] = Fl
         f[i] -= Fl
         f[j] += Fl
         if track:
             dmax[l] = max(dmax[l], d)
     if use_dash:
-        _dashpot_forces(u, v, left, right, kind, gap, dashpot, fd)
+        _dashpot_forces(u, v, Lk, fd)
 
 
 @nb.njit(cache=True)
-def _dashpot_forces(u, v, left, right, kind, gap, dashpot, fd):
+def _dashpot_forces(u, v, Lk, fd):
     """Dashpot force ``c (v_l - v_r)`` of every closed link (bonds: always) on the bodies."""
     for i in range(fd.size):
         fd[i] = 0.0
-    for l in range(left.size):
-        i = left[l]
-        j = right[l]
-        d = u[i] - u[j]
-        if kind[l] != BOND:
-            d -= gap[l]
-        if d > 0.0 or kind[l] == BOND:
-            c = dashpot[l] * (v[i] - v[j])
+    for l in range(Lk.left.size):
+        i = Lk.left[l]
+        j = Lk.right[l]
+        if _approach(u, Lk, l) > 0.0 or _bonded(Lk.kind[l]):
+            c = Lk.dash[l] * (v[i] - v[j])
             fd[i] -= c
             fd[j] += c
 
 
 @nb.njit(cache=True)
-def chain_forces(u, v, left, right, kind, K, n, gap, f_ext, use_ext, dashpot, use_dash,
-                 F, f, fd, dmax, track):
+def chain_forces(u, v, B, Lk, use_ext, use_dash, F, f, fd, dmax, track):
     """:func:`link_forces` for a plain chain (link l joins bodies l and l+1, B = L + 1).
 
     The forces are gathered, ``f_i = F_(i-1) - F_i``, instead of scattered. The
-    all-Hertz chain has its own branch-free copy of this loop inside
-    :func:`verlet` (see there).
+    all-Hertz chain has its own branch-free copy of this loop in :func:`_forces`.
     """
-    L = left.size
-    for l in range(L):
-        k = kind[l]
+    for l in range(Lk.left.size):
         d = u[l] - u[l + 1]
-        if k != BOND:
-            d -= gap[l]
-        F[l] = _law(k, K[l], n[l], d)
+        if not _bonded(Lk.kind[l]):
+            d -= Lk.gap[l]
+        F[l] = _force(Lk.kind[l], Lk.P, Lk.S, l, d)
         if track:
             dmax[l] = max(dmax[l], d)
     _gather(F, f)
     if use_ext:
         for i in range(f.size):
-            f[i] += f_ext[i]
+            f[i] += B.f_ext[i]
     if use_dash:
-        _dashpot_forces(u, v, left, right, kind, gap, dashpot, fd)
+        _dashpot_forces(u, v, Lk, fd)
 
 
 @nb.njit(cache=True, inline="always")
@@ -187,29 +186,65 @@ def _gather(F, f):
         f[0] = 0.0
 
 
+@nb.njit(cache=True, inline="always")
+def _forces(u, v, B, Lk, Fl, F, f, fd, dmax, track):
+    """All forces with the loop the layout asks for."""
+    if Fl.layout == CHAIN_HERTZ:
+        # The hottest case, written out rather than dispatched: on local arrays LLVM
+        # proves the loop free of aliasing and vectorizes it (measured: 5.7e8 against
+        # 1.4e8 particle-steps/s at N = 20). Same law as the registry's hertz kind,
+        # checked by tests/unit/test_kernel.py.
+        K0 = Lk.K0
+        gap = Lk.gap
+        nl = K0.size
+        for l in range(nl):
+            d = u[l] - u[l + 1] - gap[l]
+            dp = max(d, 0.0)
+            F[l] = K0[l] * dp * math.sqrt(dp)
+        if track:
+            for l in range(nl):
+                dmax[l] = max(dmax[l], u[l] - u[l + 1] - gap[l])
+        _gather(F, f)
+        if Fl.use_ext:
+            for i in range(f.size):
+                f[i] += B.f_ext[i]
+        if Fl.use_dash:
+            _dashpot_forces(u, v, Lk, fd)
+    elif Fl.layout == CHAIN:
+        chain_forces(u, v, B, Lk, Fl.use_ext, Fl.use_dash, F, f, fd, dmax, track)
+    else:
+        link_forces(u, v, B, Lk, Fl.use_ext, Fl.use_dash, F, f, fd, dmax, track)
+
+
 @nb.njit(cache=True)
-def energies(u, v, mass, inv_mass, left, right, kind, K, n, gap, f_ext, use_ext):
+def energies(u, v, B, Lk, use_ext):
     """Kinetic energy of mobile bodies and potential energy (links + f_ext) [J]."""
     ke = 0.0
     for i in range(u.size):
-        if inv_mass[i] > 0.0:
-            ke += 0.5 * mass[i] * v[i] * v[i]
+        if B.inv_mass[i] > 0.0:
+            ke += 0.5 * B.mass[i] * v[i] * v[i]
     pe = 0.0
-    for l in range(left.size):
-        d = u[left[l]] - u[right[l]]
-        if kind[l] == BOND:
-            pe += 0.5 * K[l] * d * d
-        else:
-            d -= gap[l]
-            if d > 0.0:
-                if kind[l] == HERTZ:
-                    pe += 0.4 * K[l] * d * d * math.sqrt(d)
-                else:
-                    pe += K[l] * d ** (n[l] + 1.0) / (n[l] + 1.0)
+    for l in range(Lk.left.size):
+        pe += _energy(Lk.kind[l], Lk.P, Lk.S, l, _approach(u, Lk, l))
     if use_ext:
         for i in range(u.size):
-            pe -= f_ext[i] * u[i]
+            pe -= B.f_ext[i] * u[i]
     return ke, pe
+
+
+@nb.njit(cache=True)
+def eval_links(u, Lk):
+    """Approach d [m], force F [N] and stored energy E [J] of every link, shape (L,)
+    each, at displacements u (reference evaluation for Python callers)."""
+    nl = Lk.left.size
+    d = np.empty(nl)
+    F = np.empty(nl)
+    E = np.empty(nl)
+    for l in range(nl):
+        d[l] = _approach(u, Lk, l)
+        F[l] = _force(Lk.kind[l], Lk.P, Lk.S, l, d[l])
+        E[l] = _energy(Lk.kind[l], Lk.P, Lk.S, l, d[l])
+    return d, F, E
 
 
 @nb.njit(cache=True)
@@ -229,25 +264,24 @@ def _hermite_max(y0, r0, y1, r1, h):
         Fraction of the step in [0, 1] at which the maximum lies.
     """
     A = 3.0 * (y1 - y0) - h * (2.0 * r0 + r1)
-    B = 2.0 * (y0 - y1) + h * (r0 + r1)
+    Bc = 2.0 * (y0 - y1) + h * (r0 + r1)
     # p'(s)/h-scaled: h r0 + 2 A s + 3 B s^2 = 0 with p'(0) > 0 >= p'(1)
     c0 = h * r0
-    if abs(B) < 1e-14 * (abs(A) + abs(c0)):
+    if abs(Bc) < 1e-14 * (abs(A) + abs(c0)):
         sx = -c0 / (2.0 * A) if A != 0.0 else 1.0
     else:
-        disc = max(A * A - 3.0 * B * c0, 0.0)
+        disc = max(A * A - 3.0 * Bc * c0, 0.0)
         q = -(A + math.copysign(math.sqrt(disc), A))
-        s1 = q / (3.0 * B)
+        s1 = q / (3.0 * Bc)
         s2 = c0 / q if q != 0.0 else 2.0
         sx = s1 if 0.0 <= s1 <= 1.0 else s2
     sx = min(max(sx, 0.0), 1.0)
-    ymax = y0 + c0 * sx + A * sx * sx + B * sx * sx * sx
+    ymax = y0 + c0 * sx + A * sx * sx + Bc * sx * sx * sx
     return ymax, sx
 
 
 @nb.njit(cache=True)
-def _kick(v, f, fd, use_dash, mass, inv_mass, fric, use_fric, onsite, use_onsite, h, first,
-          impulse):
+def _kick(v, f, fd, use_dash, B, use_fric, use_onsite, h, first, impulse):
     """Half-step kick with the velocity-dependent terms.
 
     Per mobile body: on-site damping over h (exact exponential) *before* the force kick
@@ -267,10 +301,14 @@ def _kick(v, f, fd, use_dash, mass, inv_mass, fric, use_fric, onsite, use_onsite
     w_diss, w_in : float
         Energy removed by dissipation and put in by kinematic bodies' dashpots [J].
     """
+    inv_mass = B.inv_mass
     if not (use_dash or use_fric or use_onsite):
         for i in range(v.size):
             v[i] += h * f[i] * inv_mass[i]
         return 0.0, 0.0
+    fric = B.fric
+    onsite = B.onsite
+    mass = B.mass
     w = 0.0
     win = 0.0
     for i in range(v.size):
@@ -308,119 +346,106 @@ def _kick(v, f, fd, use_dash, mass, inv_mass, fric, use_fric, onsite, use_onsite
 
 
 @nb.njit(cache=True)
-def verlet(u, v, mass, inv_mass, left, right, kind, K, n, gap,
-           f_ext, use_ext, fric, use_fric, onsite, use_onsite, dashpot, use_dash,
-           dt, nsteps, kin_idx, subs, layout,
-           rec_every, rec_links, rec_bodies, rec_F, rec_v, rec_u, out_F, out_v, out_u, out_t,
-           chk_every, out_E,
-           pk_links, pk_bodies, peakF, peakF_t, peakV, peakV_t, dmax, impulse):
-    """Integrate with velocity Verlet (kick-drift-kick) or a composition of it, in place.
+def _record(r, t, u, v, W, Rc):
+    Rc.out_t[r] = t
+    if Rc.F:
+        for k in range(Rc.links.size):
+            Rc.out_F[r, k] = W.F[Rc.links[k]]
+    if Rc.v:
+        for k in range(Rc.bodies.size):
+            Rc.out_v[r, k] = v[Rc.bodies[k]]
+    if Rc.u:
+        for k in range(Rc.bodies.size):
+            Rc.out_u[r, k] = u[Rc.bodies[k]]
+
+
+@nb.njit(cache=True)
+def start(u, v, B, Lk, Fl, kin_idx, Rc, Pk, W):
+    """Initial forces, maxima, sample 0 and energy sample 0 of a run (in place)."""
+    _forces(u, v, B, Lk, Fl, W.F, W.f, W.fd, Pk.dmax, True)
+    for k in range(Pk.links.size):
+        l = Pk.links[k]
+        W.D1[k] = _approach(u, Lk, l)
+        W.R1[k] = v[Lk.left[l]] - v[Lk.right[l]]
+        Pk.F[k] = W.F[l]
+        Pk.F_t[k] = 0.0
+    for k in range(Pk.bodies.size):
+        b = Pk.bodies[k]
+        W.V1[k] = v[b]
+        W.A1[k] = (W.f[b] + (W.fd[b] if Fl.use_dash else 0.0)) * B.inv_mass[b]
+        Pk.V[k] = W.V1[k]
+        Pk.V_t[k] = 0.0
+    p_in = 0.0
+    for k in range(kin_idx.size):
+        p_in -= W.f[kin_idx[k]] * v[kin_idx[k]]
+    W.acc[0] = 0.0  # w_diss
+    W.acc[1] = 0.0  # w_in
+    W.acc[2] = p_in  # input power of the kinematic bodies at the last force evaluation
+    _record(0, 0.0, u, v, W, Rc)
+    ke, pe = energies(u, v, B, Lk, Fl.use_ext)
+    Rc.out_E[0, 0] = 0.0
+    Rc.out_E[0, 1] = ke
+    Rc.out_E[0, 2] = pe
+    Rc.out_E[0, 3] = 0.0
+    Rc.out_E[0, 4] = 0.0
+    W.cnt[0] = 1  # next record row
+    W.cnt[1] = 1  # next energy row
+
+
+@nb.njit(cache=True)
+def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
+    """Integrate steps ``step0 + 1 .. step1`` with velocity Verlet (kick-drift-kick) or
+    a composition of it, in place.
 
     Dissipative terms act inside the kicks (:func:`_kick`), which books the work they
     remove: on-site damping split symmetrically about the force kicks, the dashpot at
     the opening velocity in the opening kick and at the (predicted) closing velocity in
     the closing kick, both second order; Coulomb friction (non-smooth) is first order.
+    State-carrying links are committed after each full step: the drop of their energy
+    function at the committed approach is booked as dissipated work.
 
     Parameters
     ----------
     u, v : float64[B]
-        Initial state, overwritten with the final state.
-    kin_idx : int64[k]
-        Kinematic bodies (inv_mass == 0): their impulse and input work are booked.
-    layout : int
-        :func:`link_layout` of the link arrays (which force routine runs).
+        State at ``step0``, overwritten with the state at ``step1``.
+    B, Lk, Fl : Bodies, Links, Flags
+    dt : float
+        Step [s].
     subs : float64[s]
         Substep weights of one step: ``[1.0]`` is velocity Verlet (order 2); the
         triple jump ``[w1, w0, w1]`` (Yoshida 1990) is order 4 for conservative systems.
-    rec_every : int
-        Record the time series every rec_every steps (sample 0 is t = 0).
-    rec_links, rec_bodies : int64[..]
-        Recorded links and bodies; ``rec_F/rec_v/rec_u`` choose the fields.
-    out_F, out_v, out_u : float64[R, ..]
-        Time series (R = nsteps // rec_every + 1); arrays of shape (0, 0) when off.
-    out_t : float64[R]
-    chk_every : int
-        Energy samples every chk_every steps into out_E[C, 5] = (t, KE, PE, W_diss, W_in).
-    pk_links, pk_bodies : int64[..]
-        Links and bodies whose maxima (force, velocity) are tracked every step.
-    peakF, peakF_t, peakV, peakV_t : float64[..]
-        Out: maxima (cubic Hermite refinement between steps) and their times [s].
-    dmax : float64[L]
-        Out: largest approach per link [m].
-    impulse : float64[B]
-        Out: time integral of the force acting on each kinematic body [N s].
+    kin_idx : int64[k]
+        Kinematic bodies (inv_mass == 0): their impulse and input work are booked.
+    Rc, Pk, W : Rec, Peaks, Work
+        Records (every ``Rc.every`` steps; energy samples every ``Rc.chk_every`` into
+        ``out_E[C, 5] = (t, KE, PE, W_diss, W_in)``), maxima, and the carried work
+        arrays, as :func:`start` left them or the previous chunk.
 
     Returns
     -------
     status : int
-        0 done; 1 the state became non-finite (stopped at that check).
-    steps : int
-        Steps taken.
-    w_diss, w_in : float
-        Energy removed by dissipation and put in by kinematic bodies [J].
+        0 done; 1 the state became non-finite (stopped at that energy sample).
+    step : int
+        Last step taken.
     """
     nbod = u.size
-    nl = left.size
-    F = np.zeros(nl)
-    f = np.zeros(nbod)
-    fd = np.zeros(nbod)
-    vstar = np.zeros(nbod)  # predicted end-of-step velocity (dashpot only)
-    # previous step's approach and approach rate per tracked link, velocity and
-    # acceleration per tracked body: maxima between steps from cubic Hermite data
-    D1 = np.zeros(pk_links.size)
-    R1 = np.zeros(pk_links.size)
-    V1 = np.zeros(pk_bodies.size)
-    A1 = np.zeros(pk_bodies.size)
-    if layout == GENERAL:
-        link_forces(u, v, left, right, kind, K, n, gap, f_ext, use_ext, dashpot, use_dash,
-                    F, f, fd, dmax)
-    else:
-        chain_forces(u, v, left, right, kind, K, n, gap, f_ext, use_ext, dashpot, use_dash,
-                     F, f, fd, dmax, True)
-    for k in range(pk_links.size):
-        l = pk_links[k]
-        D1[k] = _approach(u, left, right, kind, gap, l)
-        R1[k] = v[left[l]] - v[right[l]]
-        peakF[k] = F[l]
-        peakF_t[k] = 0.0
-    for k in range(pk_bodies.size):
-        b = pk_bodies[k]
-        V1[k] = v[b]
-        A1[k] = (f[b] + (fd[b] if use_dash else 0.0)) * inv_mass[b]
-        peakV[k] = V1[k]
-        peakV_t[k] = 0.0
-    w_diss = 0.0
-    w_in = 0.0
-    p_in_old = 0.0
-    for k in range(kin_idx.size):
-        p_in_old -= f[kin_idx[k]] * v[kin_idx[k]]
-
-    r = 0
-    c = 0
-    # sample 0
-    out_t[0] = 0.0
-    if rec_F:
-        for k in range(rec_links.size):
-            out_F[0, k] = F[rec_links[k]]
-    if rec_v:
-        for k in range(rec_bodies.size):
-            out_v[0, k] = v[rec_bodies[k]]
-    if rec_u:
-        for k in range(rec_bodies.size):
-            out_u[0, k] = u[rec_bodies[k]]
-    ke, pe = energies(u, v, mass, inv_mass, left, right, kind, K, n, gap, f_ext, use_ext)
-    out_E[0, 0] = 0.0
-    out_E[0, 1] = ke
-    out_E[0, 2] = pe
-    out_E[0, 3] = 0.0
-    out_E[0, 4] = 0.0
-    r = 1
-    c = 1
+    nl = Lk.left.size
+    F = W.F
+    f = W.f
+    fd = W.fd
+    vstar = W.vstar
+    inv_mass = B.inv_mass
+    use_dash = Fl.use_dash
+    w_diss = W.acc[0]
+    w_in = W.acc[1]
+    p_in_old = W.acc[2]
+    r = W.cnt[0]
+    c = W.cnt[1]
     # Without velocity-dependent terms the closing half kick of a substep and the
     # opening half kick of the next act with the same forces: they are applied as one
     # pass (fused with the drift), which halves the passes over the bodies for small N.
-    fast = not (use_dash or use_fric or use_onsite)
-    for step in range(1, nsteps + 1):
+    fast = not (use_dash or Fl.use_fric or Fl.use_onsite)
+    for step in range(step0 + 1, step1 + 1):
         pend = 0.0
         for sub in range(subs.size):
             # one kick-drift-kick of length h; several with the weights of a
@@ -433,8 +458,8 @@ def verlet(u, v, mass, inv_mass, left, right, kind, K, n, gap,
                     v[i] += kk * f[i] * inv_mass[i]
                     u[i] += h * v[i]
             else:
-                wd, wi = _kick(v, f, fd, use_dash, mass, inv_mass, fric, use_fric, onsite,
-                               use_onsite, hh, True, impulse)
+                wd, wi = _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, True,
+                               Pk.impulse)
                 w_diss += wd
                 w_in += wi
                 # drift (kinematic bodies move at their own constant velocity)
@@ -442,38 +467,14 @@ def verlet(u, v, mass, inv_mass, left, right, kind, K, n, gap,
                     u[i] += h * v[i]
             if kin_idx.size > 0:
                 for k in range(kin_idx.size):
-                    impulse[kin_idx[k]] += hh * f[kin_idx[k]]
+                    Pk.impulse[kin_idx[k]] += hh * f[kin_idx[k]]
             last = sub == subs.size - 1
-            if layout == CHAIN_HERTZ:
-                # The hottest case, written out here rather than called: on local
-                # arrays LLVM proves the loop free of aliasing and vectorizes it, and
-                # the call with its ~20 array arguments is gone (measured: 5.7e8
-                # against 1.4e8 particle-steps/s at N = 20). Same law as _law(HERTZ),
-                # checked by tests/unit/test_kernel.py.
-                for l in range(nl):
-                    d = u[l] - u[l + 1] - gap[l]
-                    dp = max(d, 0.0)
-                    F[l] = K[l] * dp * math.sqrt(dp)
-                if last:
-                    for l in range(nl):
-                        dmax[l] = max(dmax[l], u[l] - u[l + 1] - gap[l])
-                _gather(F, f)
-                if use_ext:
-                    for i in range(nbod):
-                        f[i] += f_ext[i]
-                if use_dash:
-                    _dashpot_forces(u, v, left, right, kind, gap, dashpot, fd)
-            elif layout == CHAIN:
-                chain_forces(u, v, left, right, kind, K, n, gap, f_ext, use_ext, dashpot,
-                             use_dash, F, f, fd, dmax, last)
-            else:
-                link_forces(u, v, left, right, kind, K, n, gap, f_ext, use_ext, dashpot,
-                            use_dash, F, f, fd, dmax, last)
+            _forces(u, v, B, Lk, Fl, F, f, fd, Pk.dmax, last)
             if kin_idx.size > 0:
                 p_in = 0.0
                 for k in range(kin_idx.size):
                     ik = kin_idx[k]
-                    impulse[ik] += hh * f[ik]
+                    Pk.impulse[ik] += hh * f[ik]
                     p_in -= f[ik] * v[ik]
                 w_in += hh * (p_in_old + p_in)
                 p_in_old = p_in
@@ -486,108 +487,175 @@ def verlet(u, v, mass, inv_mass, left, right, kind, K, n, gap,
                     # half-step dashpot force, then evaluate the dashpot there
                     for i in range(nbod):
                         vstar[i] = v[i] + hh * (f[i] + fd[i]) * inv_mass[i]
-                    _dashpot_forces(u, vstar, left, right, kind, gap, dashpot, fd)
-                wd, wi = _kick(v, f, fd, use_dash, mass, inv_mass, fric, use_fric, onsite,
-                               use_onsite, hh, False, impulse)
+                    _dashpot_forces(u, vstar, Lk, fd)
+                wd, wi = _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, False,
+                               Pk.impulse)
                 w_diss += wd
                 w_in += wi
                 if use_dash:
                     # the next opening kick uses the dashpot at the full-step velocity
-                    _dashpot_forces(u, v, left, right, kind, gap, dashpot, fd)
+                    _dashpot_forces(u, v, Lk, fd)
         if fast:
             for i in range(nbod):
                 v[i] += pend * f[i] * inv_mass[i]
 
         t = step * dt
-        # --- maxima between steps (force is monotonic in the approach)
-        for k in range(pk_links.size):
-            l = pk_links[k]
-            dn = _approach(u, left, right, kind, gap, l)
-            rn = v[left[l]] - v[right[l]]
-            if R1[k] > 0.0 and rn <= 0.0:
-                dm, sx = _hermite_max(D1[k], R1[k], dn, rn, dt)
-                Fm = _law(kind[l], K[l], n[l], dm)
-                if Fm > peakF[k]:
-                    peakF[k] = Fm
-                    peakF_t[k] = t - dt + sx * dt
-            D1[k] = dn
-            R1[k] = rn
-        for k in range(pk_bodies.size):
-            b = pk_bodies[k]
+        # --- maxima between steps (force is non-decreasing in the approach at the
+        # state the step was taken with, committed below)
+        for k in range(Pk.links.size):
+            l = Pk.links[k]
+            dn = _approach(u, Lk, l)
+            rn = v[Lk.left[l]] - v[Lk.right[l]]
+            if W.R1[k] > 0.0 and rn <= 0.0:
+                dm, sx = _hermite_max(W.D1[k], W.R1[k], dn, rn, dt)
+                Fm = _force(Lk.kind[l], Lk.P, Lk.S, l, dm)
+                if Fm > Pk.F[k]:
+                    Pk.F[k] = Fm
+                    Pk.F_t[k] = t - dt + sx * dt
+            W.D1[k] = dn
+            W.R1[k] = rn
+        for k in range(Pk.bodies.size):
+            b = Pk.bodies[k]
             vn = v[b]
             an = (f[b] + (fd[b] if use_dash else 0.0)) * inv_mass[b]
-            if A1[k] > 0.0 and an <= 0.0:
-                vm, sx = _hermite_max(V1[k], A1[k], vn, an, dt)
-                if vm > peakV[k]:
-                    peakV[k] = vm
-                    peakV_t[k] = t - dt + sx * dt
-            V1[k] = vn
-            A1[k] = an
+            if W.A1[k] > 0.0 and an <= 0.0:
+                vm, sx = _hermite_max(W.V1[k], W.A1[k], vn, an, dt)
+                if vm > Pk.V[k]:
+                    Pk.V[k] = vm
+                    Pk.V_t[k] = t - dt + sx * dt
+            W.V1[k] = vn
+            W.A1[k] = an
+        # --- commit the state of state-carrying links (full steps only)
+        if Fl.stateful:
+            for l in range(nl):
+                kd = Lk.kind[l]
+                if _n_state(kd) > 0:
+                    d = _approach(u, Lk, l)
+                    e0 = _energy(kd, Lk.P, Lk.S, l, d)
+                    _update(kd, Lk.P, Lk.S, l, d)
+                    w_diss += e0 - _energy(kd, Lk.P, Lk.S, l, d)
 
-        if step % rec_every == 0:
-            out_t[r] = t
-            if rec_F:
-                for k in range(rec_links.size):
-                    out_F[r, k] = F[rec_links[k]]
-            if rec_v:
-                for k in range(rec_bodies.size):
-                    out_v[r, k] = v[rec_bodies[k]]
-            if rec_u:
-                for k in range(rec_bodies.size):
-                    out_u[r, k] = u[rec_bodies[k]]
+        if step % Rc.every == 0:
+            _record(r, t, u, v, W, Rc)
             r += 1
-        if step % chk_every == 0:
-            ke, pe = energies(u, v, mass, inv_mass, left, right, kind, K, n, gap, f_ext,
-                              use_ext)
-            out_E[c, 0] = t
-            out_E[c, 1] = ke
-            out_E[c, 2] = pe
-            out_E[c, 3] = w_diss
-            out_E[c, 4] = w_in
+        if step % Rc.chk_every == 0:
+            ke, pe = energies(u, v, B, Lk, Fl.use_ext)
+            Rc.out_E[c, 0] = t
+            Rc.out_E[c, 1] = ke
+            Rc.out_E[c, 2] = pe
+            Rc.out_E[c, 3] = w_diss
+            Rc.out_E[c, 4] = w_in
             c += 1
             if not (math.isfinite(ke) and math.isfinite(pe)):
-                return 1, step, w_diss, w_in
-    # a maximum still rising at the end is the last value
-    for k in range(pk_links.size):
-        l = pk_links[k]
-        if F[l] > peakF[k]:
-            peakF[k] = F[l]
-            peakF_t[k] = nsteps * dt
-    for k in range(pk_bodies.size):
-        if V1[k] > peakV[k]:
-            peakV[k] = V1[k]
-            peakV_t[k] = nsteps * dt
-    return 0, nsteps, w_diss, w_in
+                W.acc[0] = w_diss
+                W.acc[1] = w_in
+                W.acc[2] = p_in_old
+                W.cnt[0] = r
+                W.cnt[1] = c
+                return 1, step
+    W.acc[0] = w_diss
+    W.acc[1] = w_in
+    W.acc[2] = p_in_old
+    W.cnt[0] = r
+    W.cnt[1] = c
+    return 0, step1
 
 
 @nb.njit(cache=True)
-def stability_dt(left, right, kind, K, n, d, inv_mass, soft_floor):
+def finish(Pk, W, t_end):
+    """A maximum still rising at the end of the run is the last value."""
+    for k in range(Pk.links.size):
+        l = Pk.links[k]
+        if W.F[l] > Pk.F[k]:
+            Pk.F[k] = W.F[l]
+            Pk.F_t[k] = t_end
+    for k in range(Pk.bodies.size):
+        if W.V1[k] > Pk.V[k]:
+            Pk.V[k] = W.V1[k]
+            Pk.V_t[k] = t_end
+
+
+@nb.njit(cache=True)
+def stability_dt(Lk, d, inv_mass, soft_floor):
     """Verlet limit ``2 / w_max`` [s] from Gershgorin's bound on the tangent stiffness.
 
-    ``w_max^2 <= max_i inv_mass_i * sum_{links l at i} 2 k_l`` with ``k_l`` the tangent
-    stiffness ``n K d^(n-1)`` at approach ``d[l]`` (K for bonds and n = 1; 0 where
-    ``d <= 0``). For n < 1 and ``soft_floor`` the stiffness is taken at 1 % of d.
+    ``w_max^2 <= max_i inv_mass_i * sum_{links l at i} 2 k_l`` with ``k_l`` the kind's
+    time-step stiffness once link l's approach has reached ``d[l]`` (negative
+    approaches count as 0). For kinds whose stiffness is unbounded at first touch
+    (``softening``) and ``soft_floor``, it is taken at 1 % of d.
     """
     load = np.zeros(inv_mass.size)
-    for l in range(left.size):
-        if kind[l] == BOND or n[l] == 1.0:
-            kt = K[l]
-        else:
-            dl = max(d[l], 0.0)
-            if soft_floor and n[l] < 1.0:
-                dl *= 0.01
-            if dl > 0.0:
-                kt = n[l] * K[l] * math.exp((n[l] - 1.0) * math.log(dl))
-            else:
-                # an unloaded contact adds no stiffness (for n < 1 the a-priori bound
-                # always has dl > 0, and a link that never closed during a run
-                # carried none)
-                kt = 0.0
-        load[left[l]] += 2.0 * kt
-        load[right[l]] += 2.0 * kt
+    for l in range(Lk.left.size):
+        kd = Lk.kind[l]
+        dl = max(d[l], 0.0)
+        if soft_floor and _softening(kd, Lk.P, l):
+            dl *= 0.01
+        kt = _stiffness(kd, Lk.P, Lk.S, l, dl)
+        load[Lk.left[l]] += 2.0 * kt
+        load[Lk.right[l]] += 2.0 * kt
     lam = 0.0
     for i in range(inv_mass.size):
         lam = max(lam, load[i] * inv_mass[i])
     if lam <= 0.0:
         return math.inf
     return 2.0 / math.sqrt(lam)
+
+
+@nb.njit(cache=True)
+def approach_bound(Lk, u0, energy, f_tot):
+    """A-priori largest approach of every link [m], shape (L,).
+
+    Each link could at most take all the available ``energy`` [J] on top of what it
+    stores at ``u0``, plus twice the static approach under the total external force
+    ``f_tot`` [N] (work that gravity or precompression does as the chain moves is not
+    in the initial energy).
+    """
+    nl = Lk.left.size
+    out = np.empty(nl)
+    for l in range(nl):
+        kd = Lk.kind[l]
+        d0 = _approach(u0, Lk, l)
+        if not _bonded(kd):
+            d0 = max(d0, 0.0)
+        e = energy + _energy(kd, Lk.P, Lk.S, l, d0)
+        b = _d_energy(kd, Lk.P, l, e)
+        if f_tot > 0.0:
+            b += 2.0 * _d_force(kd, Lk.P, l, f_tot)
+        out[l] = b
+    return out
+
+
+@nb.njit(cache=True)
+def any_softening(Lk):
+    """True when any link's kind is softening (stiffness unbounded at first touch)."""
+    for l in range(Lk.left.size):
+        if _softening(Lk.kind[l], Lk.P, l):
+            return True
+    return False
+
+
+# ---------------------------------------------------------------- numba cache guard
+def _guard_cache() -> None:
+    """Drop this module's numba cache when the law registry changed since it was made.
+
+    numba keys a cached function on its own file only; the laws the kernel calls live
+    in other files, so a changed or added kind would otherwise be served stale code.
+    """
+    cache_dir = Path(start.stats.cache_path)
+    stamp = cache_dir / "granular-kernel-registry.sha256"
+    fp = registry.fingerprint()
+    try:
+        if stamp.is_file() and stamp.read_text().strip() == fp:
+            return
+        stem = Path(__file__).stem
+        for p in list(cache_dir.glob(f"{stem}.*.nbi")) + list(cache_dir.glob(f"{stem}.*.nbc")):
+            p.unlink(missing_ok=True)
+        cache_dir.mkdir(parents=True, exist_ok=True)
+        tmp = stamp.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(fp + "\n")
+        os.replace(tmp, stamp)
+    except OSError:  # pragma: no cover - read-only cache: numba then compiles anyway
+        pass
+
+
+_guard_cache()

@@ -43,10 +43,11 @@ from granular.core.errors import SceneError
 from granular.core.materials import Material
 from granular.core.system import System
 from granular.laws.contact import (
-    LinkKind,
+    bonded_spring,
     hertz_sphere_cylinder,
     palmgren_cylinder_flat,
     palmgren_cylinders,
+    power_law,
 )
 
 __all__ = [
@@ -529,28 +530,32 @@ def layered_chain(particle: CompositeCylinder, n_particles: int, striker: Materi
     if wall:
         masses.append(math.inf)
         labels.append("wall")
-    lk: list[tuple[int, int, int, float, float, float]] = []  # left, right, kind, K, n, sp
+    lk: list[tuple[int, int, float]] = []  # left, right, spacing
+    laws = []
     contacts = [0]
-    lk.append((0, int(left_idx[0, nb - 1]), hz.kind, hz.K, hz.n,
-               0.5 * (striker_diameter + particle.diameter)))
+    lk.append((0, int(left_idx[0, nb - 1]), 0.5 * (striker_diameter + particle.diameter)))
+    laws.append(hz)
     for i in range(n_particles):
         for j in range(nb - 1, 0, -1):
-            lk.append((int(left_idx[i, j]), int(left_idx[i, j - 1]), LinkKind.BOND,
-                       1.0 / c_mid[j - 1], 1.0, particle.radii[j] - particle.radii[j - 1]))
-        lk.append((int(left_idx[i, 0]), int(right_idx[i, 0]), LinkKind.BOND, 1.0 / c_core,
-                   1.0, 2.0 * particle.radii[0]))
+            lk.append((int(left_idx[i, j]), int(left_idx[i, j - 1]),
+                       particle.radii[j] - particle.radii[j - 1]))
+            laws.append(bonded_spring(1.0 / c_mid[j - 1]))
+        lk.append((int(left_idx[i, 0]), int(right_idx[i, 0]), 2.0 * particle.radii[0]))
+        laws.append(bonded_spring(1.0 / c_core))
         for j in range(1, nb):
-            lk.append((int(right_idx[i, j - 1]), int(right_idx[i, j]), LinkKind.BOND,
-                       1.0 / c_mid[j - 1], 1.0, particle.radii[j] - particle.radii[j - 1]))
+            lk.append((int(right_idx[i, j - 1]), int(right_idx[i, j]),
+                       particle.radii[j] - particle.radii[j - 1]))
+            laws.append(bonded_spring(1.0 / c_mid[j - 1]))
         if i < n_particles - 1:
             contacts.append(len(lk))
             lk.append((int(right_idx[i, nb - 1]), int(left_idx[i + 1, nb - 1]),
-                       LinkKind.PALMGREN, K_c, law_e.n,
                        2.0 * (particle.radii[-1] - particle.radii[-2])))
+            laws.append(power_law(K_c, law_e.n, "palmgren (outer layer)"))
     if wall:
         contacts.append(len(lk))
-        lk.append((int(right_idx[-1, nb - 1]), len(masses) - 1, LinkKind.PALMGREN,
-                   wall_law.K * stiff, wall_law.n, particle.radii[-1] - particle.radii[-2]))
+        lk.append((int(right_idx[-1, nb - 1]), len(masses) - 1,
+                   particle.radii[-1] - particle.radii[-2]))
+        laws.append(power_law(wall_law.K * stiff, wall_law.n, "palmgren (outer layer)"))
     arr = np.array(lk, dtype=float)
     B = len(masses)
     v0 = np.zeros(B)
@@ -560,8 +565,8 @@ def layered_chain(particle: CompositeCylinder, n_particles: int, striker: Materi
     if friction_acc is not None and friction_acc > 0:
         fric = np.where(np.isfinite(mass), float(friction_acc), 0.0)
     system = System(mass=mass, u0=np.zeros(B), v0=v0, left=arr[:, 0].astype(np.int64),
-                    right=arr[:, 1].astype(np.int64), kind=arr[:, 2].astype(np.int64),
-                    K=arr[:, 3], n=arr[:, 4], gap=np.zeros(len(lk)), spacing=arr[:, 5],
+                    right=arr[:, 1].astype(np.int64), laws=laws, gap=np.zeros(len(lk)),
+                    spacing=arr[:, 2],
                     friction_acc=fric, body_label=labels)
     return LayeredChain(system, particle, n_particles, left_idx, right_idx,
                         np.array(contacts, dtype=np.int64), phi, float(F_ref), striker_share)

@@ -65,7 +65,7 @@ class Body:
     length: float
     mass: float
     group: int
-    contact: C.ContactLaw | None = None
+    contact: C.Law | None = None
 
 
 @dataclass
@@ -102,7 +102,7 @@ class Scene:
     bodies: list[Body] = field(default_factory=list)
 
 
-def _override(spec: Any, key: str) -> C.ContactLaw:
+def _override(spec: Any, key: str) -> C.Law:
     d = mapping(spec, key, {"k", "n"})
     k = positive(required(d, "k", key, "N/m^n, > 0"), f"{key}.k", "N/m^n")
     n = in_range(required(d, "n", key, "exponent in (0, 10]"), f"{key}.n", 0.0, 10.0, "-",
@@ -119,7 +119,7 @@ def _body_mass(shape: str, mat: Material, d: float, length: float, t: float | No
     return mat.rho * math.pi * (r**2 - (r - t) ** 2) * length
 
 
-def _auto_law(a: Body, b: Body | None, wall: Material | None, key: str) -> C.ContactLaw:
+def _auto_law(a: Body, b: Body | None, wall: Material | None, key: str) -> C.Law:
     """Contact law between body a and body b (b None: the wall) from their shapes.
 
     A group's ``contact`` override holds between two particles of that group only;
@@ -263,7 +263,7 @@ def build_scene(raw: dict, materials: dict[str, Material] | None = None) -> Scen
 
     # --- explicit laws per contact (striker = 0, wall = last)
     L = N + (1 if etype == "wall" else 0)
-    forced: dict[int, C.ContactLaw] = {}
+    forced: dict[int, C.Law] = {}
     if "contacts" in raw:
         if not isinstance(raw["contacts"], list):
             raise SceneError("contacts", "must be a list of {index, k, n}")
@@ -427,16 +427,15 @@ def build_scene(raw: dict, materials: dict[str, Material] | None = None) -> Scen
                                            "got 3")
 
     system = System(
-        mass=np.array(mass), u0=u0, v0=v0, left=left, right=right,
-        kind=np.array([lw.kind for lw in laws]), K=np.array([lw.K for lw in laws]),
-        n=np.array([lw.n for lw in laws]), gap=gap, spacing=np.array(spacing),
+        mass=np.array(mass), u0=u0, v0=v0, left=left, right=right, laws=laws, gap=gap,
+        spacing=np.array(spacing),
         f_ext=f_ext if use_ext else None, friction_acc=friction, onsite_rate=onsite,
         dashpot=dashpot, body_label=labels,
         link_label=[f"{labels[i]}-{labels[i + 1]}" for i in range(L)],
     )
     if numerics.order == 4 and system.dissipative:
         raise SceneError("numerics.order", "4 needs a conservative scene (no friction, "
-                                           "damping or dashpot)")
+                                           "damping, dashpot or state-carrying law)")
     h = scene_hash(system, duration, record, numerics)
     return Scene(name=name, system=system, duration=duration, record=record,
                  numerics=numerics, spacing=bodies[0].diameter, n_particles=N, spec=raw,
@@ -448,7 +447,7 @@ def scene_hash(system: System, duration: float, record: Record, numerics: Numeri
     recorded and the numerics. Two scenes that build the same run (``0.02`` or
     ``"0.02"``, a material by name or inline) hash alike."""
     h = hashlib.sha256()
-    for name in ("mass", "u0", "v0", "left", "right", "kind", "K", "n", "gap", "spacing",
+    for name in ("mass", "u0", "v0", "left", "right", "kind", "P", "S0", "gap", "spacing",
                  "f_ext", "friction_acc", "onsite_rate", "dashpot"):
         arr = getattr(system, name)
         h.update(name.encode())

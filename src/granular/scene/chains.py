@@ -13,12 +13,7 @@ import numpy as np
 
 from granular.core.materials import Material
 from granular.core.system import System
-from granular.laws.contact import (
-    LinkKind,
-    hertz_sphere_flat,
-    hertz_sphere_sphere,
-    kind_for_exponent,
-)
+from granular.laws.contact import hertz_sphere_flat, hertz_sphere_sphere, power_law
 
 __all__ = ["sphere_chain"]
 
@@ -61,8 +56,6 @@ def sphere_chain(mat: Material, n_particles: int, radius: float, v0: float,
         K = K * reference_overlap ** (1.5 - exponent)
     v = np.zeros(nb)
     v[0] = v0
-    kind = LinkKind.HERTZ if exponent == 1.5 else kind_for_exponent(exponent)
     return System(mass=mass, u0=np.zeros(nb), v0=v, left=np.arange(nl),
-                  right=np.arange(nl) + 1, kind=np.full(nl, kind, dtype=np.int64), K=K,
-                  n=np.full(nl, float(exponent)), gap=np.zeros(nl),
-                  spacing=np.full(nl, 2 * radius), **extra)
+                  right=np.arange(nl) + 1, laws=[power_law(k, exponent) for k in K],
+                  gap=np.zeros(nl), spacing=np.full(nl, 2 * radius), **extra)

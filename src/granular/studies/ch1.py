@@ -30,8 +30,8 @@ def chain_constants(scene: Scene) -> dict[str, float]:
     """Mass m [kg], spacing a [m], contact K and n of a uniform chain's interior."""
     s = scene.system
     mid = scene.n_particles // 2
-    return {"m": float(s.mass[mid]), "a": float(s.spacing[mid]), "K": float(s.K[mid]),
-            "n": float(s.n[mid])}
+    law = s.law(mid)
+    return {"m": float(s.mass[mid]), "a": float(s.spacing[mid]), "K": law.K, "n": law.n}
 
 
 # ----------------------------------------------------------------------------- Fig. 1(b)
