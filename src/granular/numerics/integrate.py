@@ -44,7 +44,7 @@ from granular.core.system import System
 from granular.numerics import kernel
 
 __all__ = ["Numerics", "Record", "RunResult", "choose_dt", "run", "stability_limit",
-           "CHUNK_SECONDS"]
+           "energy_errors", "CHUNK_SECONDS"]
 
 #: Wall time [s] that one kernel call (a chunk of steps) aims at: an interrupt, a
 #: signal handler or a progress report takes effect between chunks.
@@ -156,7 +156,12 @@ class RunResult:
         Final per-link state of state-carrying kinds (e.g. plastic deformation [m]).
     dt, dt_crit, stability_margin, energy_error : float
         ``energy_error`` is ``max_t |E(t) - E(0)|`` over the dynamic energy
-        ``max_t [KE + |PE - PE(0)|] + max_t |W_input|``.
+        ``max_t [KE + |PE - PE(0)|] + max_t |W_input|`` (:func:`energy_errors`); for a
+        batch, the largest over its members.
+    member_energy : ndarray (C, M, 5)
+        The energy samples of each batch member (M = 1 for a single chain).
+    member_energy_error : ndarray (M,)
+        Relative energy error of each member.
     nsteps : int
     wall_time : float
         Seconds spent in the kernel.
@@ -189,6 +194,8 @@ class RunResult:
     wall_time: float
     numerics: Numerics = field(default_factory=Numerics)
     refinements: int = 0
+    member_energy: np.ndarray | None = None
+    member_energy_error: np.ndarray | None = None
 
     @property
     def momentum_error(self) -> float:
@@ -359,10 +366,33 @@ def _bodies(s: System, inv_m: np.ndarray) -> kernel.Bodies:
                          s.onsite_rate if s.onsite_rate is not None else z)
 
 
+def energy_errors(E: np.ndarray) -> np.ndarray:
+    """Relative energy error of each member from energy samples ``E`` (C, M, 5).
+
+    ``max_t |E(t) - E(0)|`` with ``E = KE + PE + W_dissipated - W_input``, over the
+    dynamic energy ``max_t [KE + |PE - PE(0)|] + max_t |W_input|``: static stored energy
+    (precompression, gravity) would dilute the error by the ratio of static to impact
+    energy. Returns shape (M,).
+    """
+    total = E[..., 1] + E[..., 2] + E[..., 3] - E[..., 4]
+    scale = (np.max(E[..., 1] + np.abs(E[..., 2] - E[0, :, 2]), axis=0)
+             + np.max(np.abs(E[..., 4]), axis=0))
+    err = np.max(np.abs(total - total[0]), axis=0)
+    return np.divide(err, scale, out=np.zeros_like(err), where=scale > 0)
+
+
 def _integrate(s: System, duration: float, record: Record, numerics: Numerics, dt: float,
-               dt_crit0: float, inv_m: np.ndarray, progress: Progress | None = None
-               ) -> RunResult:
-    """One kernel run at step ``dt`` (rounded to fit ``duration``), without the checks."""
+               dt_crit0: float, inv_m: np.ndarray, progress: Progress | None = None,
+               members: tuple[np.ndarray, np.ndarray, int] | None = None) -> RunResult:
+    """One kernel run at step ``dt`` (rounded to fit ``duration``), without the checks.
+
+    ``members``: (member of each body int64[B], member of each link int64[L], M) for a
+    batch of independent chains, whose energies are then balanced member by member.
+    """
+    if members is None:
+        members = (np.zeros(s.n_bodies, dtype=np.int64), np.zeros(s.n_links, dtype=np.int64),
+                   1)
+    member_b, member_l, M = members
     subs = numerics.substeps()
     steps_f = math.ceil(duration / dt - 1e-9)
     if not steps_f <= numerics.max_steps:
@@ -391,14 +421,15 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
                     np.zeros((nrec, links.size) if rec_F else (0, 0)),
                     np.zeros((nrec, bodies.size) if rec_v else (0, 0)),
                     np.zeros((nrec, bodies.size) if rec_u else (0, 0)),
-                    np.zeros(nrec), chk, np.zeros((nchk, 5)))
+                    np.zeros(nrec), chk, np.zeros((nchk + 1, M, 5)), member_b, member_l)
     Pk = kernel.Peaks(links, bodies, np.zeros(links.size), np.zeros(links.size),
                       np.zeros(bodies.size), np.zeros(bodies.size),
                       np.full(s.n_links, -np.inf), np.zeros(s.n_bodies))
     nb_, nl = s.n_bodies, s.n_links
     W = kernel.Work(np.zeros(nl), np.zeros(nb_), np.zeros(nb_), np.zeros(nb_),
                     np.zeros(links.size), np.zeros(links.size), np.zeros(bodies.size),
-                    np.zeros(bodies.size), np.zeros(3), np.zeros(2, dtype=np.int64))
+                    np.zeros(bodies.size), np.zeros((M, 3)), np.zeros((M, 2)), np.zeros(M),
+                    np.zeros(M), np.zeros(M), np.zeros(2, dtype=np.int64))
     u = s.u0.copy()
     v = s.v0.copy()
     B = _bodies(s, inv_m)
@@ -425,17 +456,16 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
             progress(done, nsteps)
     kernel.finish(Pk, W, nsteps * dt)
     wall = _time.perf_counter() - t0
-    out_E = Rc.out_E
     # final energy sample (the last check may fall before the end)
-    ke, pe = kernel.energies(u, v, B, Lk, Fl.use_ext)
+    c = int(W.cnt[1])
     if nsteps % chk != 0:
-        out_E = np.vstack([out_E, [[nsteps * dt, ke, pe, W.acc[0], W.acc[1]]]])
-    total = out_E[:, 1] + out_E[:, 2] + out_E[:, 3] - out_E[:, 4]
-    # the dynamic energy: static stored energy (precompression, gravity) would dilute
-    # the error by the ratio of static to impact energy
-    scale = float(np.max(out_E[:, 1] + np.abs(out_E[:, 2] - out_E[0, 2]))
-                  + np.max(np.abs(out_E[:, 4])))
-    energy_error = float(np.max(np.abs(total - total[0]))) / scale if scale > 0 else 0.0
+        kernel._sample_energy(c, nsteps * dt, u, v, B, Lk, Fl.use_ext, Rc, W)
+        c += 1
+    member_E = Rc.out_E[:c]
+    member_err = energy_errors(member_E)
+    energy_error = float(np.max(member_err))
+    out_E = member_E.sum(axis=1)
+    out_E[:, 0] = member_E[:, 0, 0]
     dmax = Pk.dmax
     # links that never closed carry no stiffness during the run
     dt_crit = stability_limit(s, np.maximum(dmax, 0.0), soft_floor=False, inv_mass=inv_m,
@@ -450,4 +480,5 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
         peak_force=Pk.F, peak_force_time=Pk.F_t, peak_velocity=Pk.V,
         peak_velocity_time=Pk.V_t, energy=out_E, u=u, v=v, impulse=Pk.impulse, dmax=dmax,
         state=Lk.S, dt=dt, dt_crit=dt_crit, stability_margin=dt_crit / dt,
-        energy_error=energy_error, nsteps=nsteps, wall_time=wall, numerics=numerics)
+        energy_error=energy_error, nsteps=nsteps, wall_time=wall, numerics=numerics,
+        member_energy=member_E, member_energy_error=member_err)

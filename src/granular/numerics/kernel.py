@@ -56,9 +56,10 @@ _HERTZ = law.codes["hertz"]
 Bodies = namedtuple("Bodies", "mass inv_mass f_ext fric onsite")
 Links = namedtuple("Links", "left right kind P S gap dash K0")
 Flags = namedtuple("Flags", "use_ext use_fric use_onsite use_dash stateful layout")
-Rec = namedtuple("Rec", "every links bodies F v u out_F out_v out_u out_t chk_every out_E")
+Rec = namedtuple("Rec", "every links bodies F v u out_F out_v out_u out_t chk_every out_E "
+                 "member_b member_l")
 Peaks = namedtuple("Peaks", "links bodies F F_t V V_t dmax impulse")
-Work = namedtuple("Work", "F f fd vstar D1 R1 V1 A1 acc cnt")
+Work = namedtuple("Work", "F f fd vstar D1 R1 V1 A1 acc wk pin ke pe cnt")
 
 # Link layouts (see link_layout)
 GENERAL = 0
@@ -217,19 +218,21 @@ def _forces(u, v, B, Lk, Fl, F, f, fd, dmax, track):
 
 
 @nb.njit(cache=True)
-def energies(u, v, B, Lk, use_ext):
-    """Kinetic energy of mobile bodies and potential energy (links + f_ext) [J]."""
-    ke = 0.0
+def energies(u, v, B, Lk, use_ext, member_b, member_l, ke, pe):
+    """Kinetic energy of mobile bodies and potential energy (links + f_ext) [J] of
+    each batch member, into ``ke`` and ``pe`` (float64[M]); ``member_b`` (int64[B])
+    and ``member_l`` (int64[L]) give the member of each body and link."""
+    for m in range(ke.size):
+        ke[m] = 0.0
+        pe[m] = 0.0
     for i in range(u.size):
         if B.inv_mass[i] > 0.0:
-            ke += 0.5 * B.mass[i] * v[i] * v[i]
-    pe = 0.0
+            ke[member_b[i]] += 0.5 * B.mass[i] * v[i] * v[i]
     for l in range(Lk.left.size):
-        pe += _energy(Lk.kind[l], Lk.P, Lk.S, l, _approach(u, Lk, l))
+        pe[member_l[l]] += _energy(Lk.kind[l], Lk.P, Lk.S, l, _approach(u, Lk, l))
     if use_ext:
         for i in range(u.size):
-            pe -= B.f_ext[i] * u[i]
-    return ke, pe
+            pe[member_b[i]] -= B.f_ext[i] * u[i]
 
 
 @nb.njit(cache=True)
@@ -281,7 +284,8 @@ def _hermite_max(y0, r0, y1, r1, h):
 
 
 @nb.njit(cache=True)
-def _kick(v, f, fd, use_dash, B, use_fric, use_onsite, h, first, impulse):
+def _kick(v, f, fd, use_dash, B, use_fric, use_onsite, h, first, impulse, member_b, acc,
+          wk):
     """Half-step kick with the velocity-dependent terms.
 
     Per mobile body: on-site damping over h (exact exponential) *before* the force kick
@@ -296,28 +300,29 @@ def _kick(v, f, fd, use_dash, B, use_fric, use_onsite, h, first, impulse):
     contact does work ``-fd v`` on the chain, booked as input (and, where it is
     dissipated, as dissipation), and adds to its impulse.
 
-    Returns
-    -------
-    w_diss, w_in : float
-        Energy removed by dissipation and put in by kinematic bodies' dashpots [J].
+    The energy removed by dissipation and put in by kinematic bodies' dashpots [J] is
+    summed per batch member into ``wk[m, 0]`` and ``wk[m, 1]`` (m = ``member_b[i]``),
+    then added to ``acc[m, 0]`` and ``acc[m, 1]``.
     """
     inv_mass = B.inv_mass
     if not (use_dash or use_fric or use_onsite):
         for i in range(v.size):
             v[i] += h * f[i] * inv_mass[i]
-        return 0.0, 0.0
+        return
     fric = B.fric
     onsite = B.onsite
     mass = B.mass
-    w = 0.0
-    win = 0.0
+    for m in range(wk.shape[0]):
+        wk[m, 0] = 0.0
+        wk[m, 1] = 0.0
     for i in range(v.size):
         v0 = v[i]
+        m = member_b[i]
         if inv_mass[i] == 0.0:
             if use_dash:
                 impulse[i] += h * fd[i]
-                win -= h * fd[i] * v0
-                w -= h * fd[i] * v0
+                wk[m, 1] -= h * fd[i] * v0
+                wk[m, 0] -= h * fd[i] * v0
             continue
         vd = v0
         if use_onsite and first and onsite[i] > 0.0:
@@ -339,10 +344,29 @@ def _kick(v, f, fd, use_dash, B, use_fric, use_onsite, h, first, impulse):
                 v2 = 0.0
         vm = 0.5 * (v0 + v2)
         if use_dash:
-            w -= h * fd[i] * vm
-        w -= mass[i] * ((vd - v0) + (v2 - v1)) * vm
+            wk[m, 0] -= h * fd[i] * vm
+        wk[m, 0] -= mass[i] * ((vd - v0) + (v2 - v1)) * vm
         v[i] = v2
-    return w, win
+    for m in range(wk.shape[0]):
+        acc[m, 0] += wk[m, 0]
+        acc[m, 1] += wk[m, 1]
+
+
+@nb.njit(cache=True)
+def _sample_energy(c, t, u, v, B, Lk, use_ext, Rc, W):
+    """Energy sample c: (t, KE, PE, W_diss, W_in) per member into Rc.out_E[c, m, :];
+    returns False when the state is no longer finite."""
+    energies(u, v, B, Lk, use_ext, Rc.member_b, Rc.member_l, W.ke, W.pe)
+    ok = True
+    for m in range(W.ke.size):
+        Rc.out_E[c, m, 0] = t
+        Rc.out_E[c, m, 1] = W.ke[m]
+        Rc.out_E[c, m, 2] = W.pe[m]
+        Rc.out_E[c, m, 3] = W.acc[m, 0]
+        Rc.out_E[c, m, 4] = W.acc[m, 1]
+        if not (math.isfinite(W.ke[m]) and math.isfinite(W.pe[m])):
+            ok = False
+    return ok
 
 
 @nb.njit(cache=True)
@@ -375,19 +399,17 @@ def start(u, v, B, Lk, Fl, kin_idx, Rc, Pk, W):
         W.A1[k] = (W.f[b] + (W.fd[b] if Fl.use_dash else 0.0)) * B.inv_mass[b]
         Pk.V[k] = W.V1[k]
         Pk.V_t[k] = 0.0
-    p_in = 0.0
+    # per member: dissipated work, input work, input power of the kinematic bodies at
+    # the last force evaluation
+    for m in range(W.acc.shape[0]):
+        W.acc[m, 0] = 0.0
+        W.acc[m, 1] = 0.0
+        W.acc[m, 2] = 0.0
     for k in range(kin_idx.size):
-        p_in -= W.f[kin_idx[k]] * v[kin_idx[k]]
-    W.acc[0] = 0.0  # w_diss
-    W.acc[1] = 0.0  # w_in
-    W.acc[2] = p_in  # input power of the kinematic bodies at the last force evaluation
+        ik = kin_idx[k]
+        W.acc[Rc.member_b[ik], 2] -= W.f[ik] * v[ik]
     _record(0, 0.0, u, v, W, Rc)
-    ke, pe = energies(u, v, B, Lk, Fl.use_ext)
-    Rc.out_E[0, 0] = 0.0
-    Rc.out_E[0, 1] = ke
-    Rc.out_E[0, 2] = pe
-    Rc.out_E[0, 3] = 0.0
-    Rc.out_E[0, 4] = 0.0
+    _sample_energy(0, 0.0, u, v, B, Lk, Fl.use_ext, Rc, W)
     W.cnt[0] = 1  # next record row
     W.cnt[1] = 1  # next energy row
 
@@ -436,9 +458,9 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     vstar = W.vstar
     inv_mass = B.inv_mass
     use_dash = Fl.use_dash
-    w_diss = W.acc[0]
-    w_in = W.acc[1]
-    p_in_old = W.acc[2]
+    acc = W.acc
+    pin = W.pin
+    mb = Rc.member_b
     r = W.cnt[0]
     c = W.cnt[1]
     # Without velocity-dependent terms the closing half kick of a substep and the
@@ -458,10 +480,8 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     v[i] += kk * f[i] * inv_mass[i]
                     u[i] += h * v[i]
             else:
-                wd, wi = _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, True,
-                               Pk.impulse)
-                w_diss += wd
-                w_in += wi
+                _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, True,
+                      Pk.impulse, mb, acc, W.wk)
                 # drift (kinematic bodies move at their own constant velocity)
                 for i in range(nbod):
                     u[i] += h * v[i]
@@ -471,13 +491,16 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
             last = sub == subs.size - 1
             _forces(u, v, B, Lk, Fl, F, f, fd, Pk.dmax, last)
             if kin_idx.size > 0:
-                p_in = 0.0
+                # input work of the kinematic bodies, trapezoidal in their power
+                for m in range(pin.size):
+                    pin[m] = 0.0
                 for k in range(kin_idx.size):
                     ik = kin_idx[k]
                     Pk.impulse[ik] += hh * f[ik]
-                    p_in -= f[ik] * v[ik]
-                w_in += hh * (p_in_old + p_in)
-                p_in_old = p_in
+                    pin[mb[ik]] -= f[ik] * v[ik]
+                for m in range(pin.size):
+                    acc[m, 1] += hh * (acc[m, 2] + pin[m])
+                    acc[m, 2] = pin[m]
             if fast:
                 pend = hh
             else:
@@ -488,10 +511,8 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     for i in range(nbod):
                         vstar[i] = v[i] + hh * (f[i] + fd[i]) * inv_mass[i]
                     _dashpot_forces(u, vstar, Lk, fd)
-                wd, wi = _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, False,
-                               Pk.impulse)
-                w_diss += wd
-                w_in += wi
+                _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, False,
+                      Pk.impulse, mb, acc, W.wk)
                 if use_dash:
                     # the next opening kick uses the dashpot at the full-step velocity
                     _dashpot_forces(u, v, Lk, fd)
@@ -533,29 +554,18 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     d = _approach(u, Lk, l)
                     e0 = _energy(kd, Lk.P, Lk.S, l, d)
                     _update(kd, Lk.P, Lk.S, l, d)
-                    w_diss += e0 - _energy(kd, Lk.P, Lk.S, l, d)
+                    acc[Rc.member_l[l], 0] += e0 - _energy(kd, Lk.P, Lk.S, l, d)
 
         if step % Rc.every == 0:
             _record(r, t, u, v, W, Rc)
             r += 1
         if step % Rc.chk_every == 0:
-            ke, pe = energies(u, v, B, Lk, Fl.use_ext)
-            Rc.out_E[c, 0] = t
-            Rc.out_E[c, 1] = ke
-            Rc.out_E[c, 2] = pe
-            Rc.out_E[c, 3] = w_diss
-            Rc.out_E[c, 4] = w_in
+            ok = _sample_energy(c, t, u, v, B, Lk, Fl.use_ext, Rc, W)
             c += 1
-            if not (math.isfinite(ke) and math.isfinite(pe)):
-                W.acc[0] = w_diss
-                W.acc[1] = w_in
-                W.acc[2] = p_in_old
+            if not ok:
                 W.cnt[0] = r
                 W.cnt[1] = c
                 return 1, step
-    W.acc[0] = w_diss
-    W.acc[1] = w_in
-    W.acc[2] = p_in_old
     W.cnt[0] = r
     W.cnt[1] = c
     return 0, step1
