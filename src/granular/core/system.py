@@ -187,8 +187,11 @@ class System:
         S = self.S0.copy() if state is None else state
         dash = self.dashpot if (dashpot and self.dashpot is not None) else np.zeros(
             self.n_links)
+        order = np.argsort(self.kind, kind="stable").astype(np.int64)
+        kstart = np.searchsorted(self.kind[order], np.arange(len(registry.kinds()) + 1)
+                                 ).astype(np.int64)
         return Links(self.left, self.right, self.kind, self.P, S, self.gap, dash,
-                     np.ascontiguousarray(self.P[:, 0]))
+                     np.ascontiguousarray(self.P[:, 0]), order, kstart)
 
     def _eval(self, u: np.ndarray):
         from granular.numerics.kernel import eval_links

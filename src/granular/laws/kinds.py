@@ -36,7 +36,7 @@ __all__ = ["N_PALMGREN", "POWER", "HERTZ", "PALMGREN", "BOND", "TABULATED",
            "ELASTOPLASTIC"]
 
 N_PALMGREN = 10.0 / 9.0
-_jit = nb.njit(inline="always")
+_jit = nb.njit
 
 
 # ----------------------------------------------------------------------- shared pieces

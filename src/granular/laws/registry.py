@@ -60,8 +60,10 @@ FUNCTIONS = {
     "softening": "P, l",
     "valid_approach": "P, l",
 }
-# functions on the hot path: inlined into the kernel's loops
-_INLINE = {"force"}
+# No numba-level inlining (inline="always"): LLVM inlines these small functions by
+# itself, and numba's IR inlining of the kinds into the dispatch measured 20-50x
+# slower (34 against 1.8 ns per Hertz link, numba 0.68).
+_INLINE: set[str] = set()
 
 
 @dataclass(frozen=True)
@@ -175,6 +177,7 @@ def fingerprint() -> str:
                 src = repr(getattr(k, fn).py_func.__code__.co_code)
             h.update(src.encode())
     h.update(inspect.getsource(_generate).encode())
+    h.update(inspect.getsource(_generate_loops).encode())
     return h.hexdigest()
 
 
@@ -207,22 +210,79 @@ def _generate(ks: tuple[LawKind, ...]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _generate_loops(ks: tuple[LawKind, ...]) -> str:
+    """Source of the by-kind link loops the kernel's hot paths call.
+
+    Links are visited kind by kind (``order`` lists the link indices sorted by kind,
+    ``kstart[k]:kstart[k+1]`` the slice of kind k), so every loop calls one kind's
+    function directly: no per-link dispatch, which LLVM compiles poorly once the
+    dispatch grows past a few kinds (measured 60-110 ns against 2 ns per Hertz link).
+    """
+    lines = ["def each_force(u, left, right, P, S, gap, order, kstart, F, dmax, track):"]
+    for i, k in enumerate(ks):
+        gap = "" if k.bonded else " - gap[l]"
+        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
+                  "        l = order[q]",
+                  f"        d = u[left[l]] - u[right[l]]{gap}",
+                  f"        F[l] = k{i}_force_inl(P, S, l, d)",
+                  "        if track:",
+                  "            dmax[l] = max(dmax[l], d)"]
+    lines += ["", "def each_force_scatter(u, left, right, P, S, gap, order, kstart, F, f, dmax,"
+              "                       track):"]
+    for i, k in enumerate(ks):
+        gap = "" if k.bonded else " - gap[l]"
+        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
+                  "        l = order[q]",
+                  "        a = left[l]",
+                  "        b = right[l]",
+                  f"        d = u[a] - u[b]{gap}",
+                  f"        Fl = k{i}_force_inl(P, S, l, d)",
+                  "        F[l] = Fl",
+                  "        f[a] -= Fl",
+                  "        f[b] += Fl",
+                  "        if track:",
+                  "            dmax[l] = max(dmax[l], d)"]
+    lines += ["", "def each_energy(u, left, right, P, S, gap, order, kstart, member_l, pe):"]
+    for i, k in enumerate(ks):
+        gap = "" if k.bonded else " - gap[l]"
+        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
+                  "        l = order[q]",
+                  f"        d = u[left[l]] - u[right[l]]{gap}",
+                  f"        pe[member_l[l]] += k{i}_energy_inl(P, S, l, d)"]
+    lines += ["", "def each_energy_sum(u, left, right, P, S, gap, order, kstart):",
+              "    pe = 0.0"]
+    for i, k in enumerate(ks):
+        gap = "" if k.bonded else " - gap[l]"
+        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
+                  "        l = order[q]",
+                  f"        pe += k{i}_energy_inl(P, S, l, u[left[l]] - u[right[l]]{gap})"]
+    lines += ["    return pe"]
+    return "\n".join(lines) + "\n"
+
+
 def dispatch() -> SimpleNamespace:
     """Numba dispatch functions over all registered kinds (built once; freezes the
-    registry). Attributes: the names of :data:`FUNCTIONS`, plus ``bonded(kind)`` and
-    ``n_state(kind)``, and ``source`` (the generated code)."""
+    registry). Attributes: the names of :data:`FUNCTIONS`, plus ``bonded(kind)``,
+    ``n_state(kind)``, the by-kind loops ``each_force``, ``each_force_scatter``,
+    ``each_energy`` (per batch member) and ``each_energy_sum``
+    (:func:`_generate_loops`), ``codes`` and ``source`` (the generated code)."""
     if _FROZEN:
         return _FROZEN[0]
     ks = kinds()
-    src = _generate(ks)
+    src = _generate(ks) + "\n" + _generate_loops(ks)
     ns: dict[str, Any] = {}
     for i, k in enumerate(ks):
         for fn in FUNCTIONS:
             ns[f"k{i}_{fn}"] = getattr(k, fn)
+        # numba-inlined copies for the by-kind loops (one kind per loop: inlining
+        # there is what makes them as fast as a hand-written loop)
+        for fn in ("force", "energy"):
+            ns[f"k{i}_{fn}_inl"] = nb.njit(inline="always")(getattr(k, fn).py_func)
     exec(compile(src, "<granular.laws.registry dispatch>", "exec"), ns)  # noqa: S102
     out = SimpleNamespace(source=src, codes={k.name: i for i, k in enumerate(ks)})
-    for fn in [*FUNCTIONS, "bonded", "n_state"]:
-        opts = {"inline": "always"} if fn in _INLINE or fn in ("bonded", "n_state") else {}
+    for fn in [*FUNCTIONS, "bonded", "n_state", "each_force", "each_force_scatter",
+               "each_energy", "each_energy_sum"]:
+        opts = {"inline": "always"} if fn in _INLINE else {}
         setattr(out, fn, nb.njit(**opts)(ns[fn]))
     _FROZEN.append(out)
     return out

@@ -43,7 +43,8 @@ from granular.core.errors import RunRefused
 from granular.core.system import System
 from granular.numerics import kernel
 
-__all__ = ["Numerics", "Record", "RunResult", "choose_dt", "run", "stability_limit",
+__all__ = ["Numerics", "Record", "RunResult", "choose_dt", "run", "run_checked",
+           "stability_limit",
            "energy_errors", "CHUNK_SECONDS"]
 
 #: Wall time [s] that one kernel call (a chunk of steps) aims at: an interrupt, a
@@ -315,6 +316,17 @@ def run(s: System, duration: float, record: Record | None = None,
     -------
     RunResult
     """
+    return run_checked(s, duration, record, numerics, check, progress)
+
+
+def run_checked(s: System, duration: float, record: Record | None = None,
+                numerics: Numerics | None = None, check: bool = True,
+                progress: Progress | None = None,
+                members: tuple[np.ndarray, np.ndarray, int] | None = None,
+                member_names: list[str] | None = None) -> RunResult:
+    """:func:`run`, for a single chain or (``members``) a batch of independent chains
+    whose energy balance is checked member by member (see
+    :func:`granular.numerics.batch.run_batch`)."""
     record = record or Record()
     numerics = numerics or Numerics()
     if not (duration > 0 and math.isfinite(duration)):
@@ -325,7 +337,7 @@ def run(s: System, duration: float, record: Record | None = None,
                          "would run them backwards")
     inv_m = s.inv_mass
     dt, dt_crit0 = choose_dt(s, duration, numerics, inv_m)
-    res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress)
+    res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress, members)
     refined = 0
     while (check and numerics.dt is None and refined < numerics.refinements
            and res.stability_margin >= numerics.min_stability_margin
@@ -333,16 +345,23 @@ def run(s: System, duration: float, record: Record | None = None,
            and res.energy_error > numerics.energy_tolerance):
         # Verlet's energy error scales as dt^2: take the step the measured error asks for
         dt = res.dt * min(0.5, 0.8 * math.sqrt(numerics.energy_tolerance / res.energy_error))
-        res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress)
+        res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress,
+                         members)
         refined += 1
     res.refinements = refined
     if check:
         if not math.isfinite(res.energy_error) or res.energy_error > numerics.energy_tolerance:
+            where = ""
+            if members is not None and res.member_energy_error is not None:
+                bad = np.flatnonzero(~(res.member_energy_error <= numerics.energy_tolerance))
+                names = member_names or [str(i) for i in range(members[2])]
+                where = (f" in batch member(s) {', '.join(names[i] for i in bad[:5])}"
+                         + (" ..." if bad.size > 5 else ""))
             raise RunRefused(
-                f"relative energy error {res.energy_error:.2e} exceeds energy_tolerance "
-                f"{numerics.energy_tolerance:.1e} (dt = {res.dt:.3e} s after {refined} "
-                f"refinements, stability margin {res.stability_margin:.1f}); raise "
-                f"numerics.safety or lower numerics.dt")
+                f"relative energy error {res.energy_error:.2e}{where} exceeds "
+                f"energy_tolerance {numerics.energy_tolerance:.1e} (dt = {res.dt:.3e} s "
+                f"after {refined} refinements, stability margin "
+                f"{res.stability_margin:.1f}); raise numerics.safety or lower numerics.dt")
         if res.stability_margin < numerics.min_stability_margin:
             raise RunRefused(
                 f"stability margin dt_crit/dt = {res.stability_margin:.2f} is below "
@@ -426,8 +445,7 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
                       np.zeros(bodies.size), np.zeros(bodies.size),
                       np.full(s.n_links, -np.inf), np.zeros(s.n_bodies))
     nb_, nl = s.n_bodies, s.n_links
-    W = kernel.Work(np.zeros(nl), np.zeros(nb_), np.zeros(nb_), np.zeros(nb_),
-                    np.zeros(links.size), np.zeros(links.size), np.zeros(bodies.size),
+    W = kernel.Work(np.zeros(nl), np.zeros(nb_), np.zeros(nb_), np.zeros(links.size), np.zeros(links.size), np.zeros(bodies.size),
                     np.zeros(bodies.size), np.zeros((M, 3)), np.zeros((M, 2)), np.zeros(M),
                     np.zeros(M), np.zeros(M), np.zeros(2, dtype=np.int64))
     u = s.u0.copy()
