@@ -187,11 +187,11 @@ class System:
         S = self.S0.copy() if state is None else state
         dash = self.dashpot if (dashpot and self.dashpot is not None) else np.zeros(
             self.n_links)
-        order = np.argsort(self.kind, kind="stable").astype(np.int64)
-        kstart = np.searchsorted(self.kind[order], np.arange(len(registry.kinds()) + 1)
-                                 ).astype(np.int64)
+        cut = np.flatnonzero(np.diff(self.kind)) + 1
+        seg = np.concatenate([[0], cut, [self.n_links]]).astype(np.int64)
+        seg_kind = self.kind[seg[:-1]] if self.n_links else np.zeros(0, dtype=np.int64)
         return Links(self.left, self.right, self.kind, self.P, S, self.gap, dash,
-                     np.ascontiguousarray(self.P[:, 0]), order, kstart)
+                     np.ascontiguousarray(self.P[:, 0]), seg, seg_kind.astype(np.int64))
 
     def _eval(self, u: np.ndarray):
         from granular.numerics.kernel import eval_links

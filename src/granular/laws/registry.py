@@ -211,52 +211,54 @@ def _generate(ks: tuple[LawKind, ...]) -> str:
 
 
 def _generate_loops(ks: tuple[LawKind, ...]) -> str:
-    """Source of the by-kind link loops the kernel's hot paths call.
+    """Source of the link loops the kernel's hot paths call.
 
-    Links are visited kind by kind (``order`` lists the link indices sorted by kind,
-    ``kstart[k]:kstart[k+1]`` the slice of kind k), so every loop calls one kind's
-    function directly: no per-link dispatch, which LLVM compiles poorly once the
-    dispatch grows past a few kinds (measured 60-110 ns against 2 ns per Hertz link).
+    The links are cut into segments of consecutive links of one kind (``seg[g]`` to
+    ``seg[g+1]``, kind ``seg_kind[g]``: one segment for a uniform chain or a batch of
+    them, two for a striker on a chain of cylinders). Each segment is one contiguous
+    loop that calls its kind's function directly, inlined: no per-link dispatch, which
+    LLVM compiles poorly once it spans more than a few kinds (measured 60-110 ns
+    against 2 ns per Hertz link), and no index indirection.
     """
-    lines = ["def each_force(u, left, right, P, S, gap, order, kstart, F, dmax, track):"]
-    for i, k in enumerate(ks):
-        gap = "" if k.bonded else " - gap[l]"
-        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
-                  "        l = order[q]",
-                  f"        d = u[left[l]] - u[right[l]]{gap}",
-                  f"        F[l] = k{i}_force_inl(P, S, l, d)",
-                  "        if track:",
-                  "            dmax[l] = max(dmax[l], d)"]
-    lines += ["", "def each_force_scatter(u, left, right, P, S, gap, order, kstart, F, f, dmax,"
-              "                       track):"]
-    for i, k in enumerate(ks):
-        gap = "" if k.bonded else " - gap[l]"
-        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
-                  "        l = order[q]",
-                  "        a = left[l]",
-                  "        b = right[l]",
-                  f"        d = u[a] - u[b]{gap}",
-                  f"        Fl = k{i}_force_inl(P, S, l, d)",
-                  "        F[l] = Fl",
-                  "        f[a] -= Fl",
-                  "        f[b] += Fl",
-                  "        if track:",
-                  "            dmax[l] = max(dmax[l], d)"]
-    lines += ["", "def each_energy(u, left, right, P, S, gap, order, kstart, member_l, pe):"]
-    for i, k in enumerate(ks):
-        gap = "" if k.bonded else " - gap[l]"
-        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
-                  "        l = order[q]",
-                  f"        d = u[left[l]] - u[right[l]]{gap}",
-                  f"        pe[member_l[l]] += k{i}_energy_inl(P, S, l, d)"]
-    lines += ["", "def each_energy_sum(u, left, right, P, S, gap, order, kstart):",
-              "    pe = 0.0"]
-    for i, k in enumerate(ks):
-        gap = "" if k.bonded else " - gap[l]"
-        lines += [f"    for q in range(kstart[{i}], kstart[{i + 1}]):  # {k.name}",
-                  "        l = order[q]",
-                  f"        pe += k{i}_energy_inl(P, S, l, u[left[l]] - u[right[l]]{gap})"]
-    lines += ["    return pe"]
+
+    def per_segment(head: list[str], body: list[str], tail: list[str]) -> list[str]:
+        out = list(head)
+        out.append("    for g in range(seg_kind.size):")
+        out.append("        k = seg_kind[g]")
+        for i, kd in enumerate(ks):
+            kw = "if" if i == 0 else "elif"
+            gap = "" if kd.bonded else " - gap[l]"
+            out.append(f"        {kw} k == {i}:  # {kd.name}")
+            out.append("            for l in range(seg[g], seg[g + 1]):")
+            out += ["                " + line.format(i=i, gap=gap) for line in body]
+        return out + tail
+
+    lines = per_segment(
+        ["def each_force(u, left, right, P, S, gap, seg, seg_kind, F, dmax, track):"],
+        ["d = u[left[l]] - u[right[l]]{gap}",
+         "F[l] = k{i}_force_inl(P, S, l, d)",
+         "if track:",
+         "    dmax[l] = max(dmax[l], d)"], [""])
+    lines += per_segment(
+        ["def each_force_scatter(u, left, right, P, S, gap, seg, seg_kind, F, f, dmax,",
+         "                       track):"],
+        ["a = left[l]",
+         "b = right[l]",
+         "d = u[a] - u[b]{gap}",
+         "Fl = k{i}_force_inl(P, S, l, d)",
+         "F[l] = Fl",
+         "f[a] -= Fl",
+         "f[b] += Fl",
+         "if track:",
+         "    dmax[l] = max(dmax[l], d)"], [""])
+    lines += per_segment(
+        ["def each_energy(u, left, right, P, S, gap, seg, seg_kind, member_l, pe):"],
+        ["pe[member_l[l]] += k{i}_energy_inl(P, S, l, u[left[l]] - u[right[l]]{gap})"],
+        [""])
+    lines += per_segment(
+        ["def each_energy_sum(u, left, right, P, S, gap, seg, seg_kind):", "    pe = 0.0"],
+        ["pe += k{i}_energy_inl(P, S, l, u[left[l]] - u[right[l]]{gap})"],
+        ["    return pe"])
     return "\n".join(lines) + "\n"
 
 

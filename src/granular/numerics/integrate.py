@@ -445,9 +445,10 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
                       np.zeros(bodies.size), np.zeros(bodies.size),
                       np.full(s.n_links, -np.inf), np.zeros(s.n_bodies))
     nb_, nl = s.n_bodies, s.n_links
-    W = kernel.Work(np.zeros(nl), np.zeros(nb_), np.zeros(nb_), np.zeros(links.size), np.zeros(links.size), np.zeros(bodies.size),
-                    np.zeros(bodies.size), np.zeros((M, 3)), np.zeros((M, 2)), np.zeros(M),
-                    np.zeros(M), np.zeros(M), np.zeros(2, dtype=np.int64))
+    W = kernel.Work(np.zeros(nl), np.zeros(nb_), np.zeros(nb_), np.zeros(links.size),
+                    np.zeros(links.size), np.zeros(bodies.size), np.zeros(bodies.size),
+                    np.zeros((M, 3)), np.zeros((M, 2)), np.zeros(M), np.zeros(M), np.zeros(M),
+                    np.zeros(2, dtype=np.int64))
     u = s.u0.copy()
     v = s.v0.copy()
     B = _bodies(s, inv_m)
