@@ -14,3 +14,9 @@ REPO = Path(__file__).resolve().parents[1]
 @pytest.fixture(scope="session")
 def materials():
     return load_materials(REPO / "config" / "materials.yaml")
+
+
+@pytest.fixture(scope="session")
+def steel(materials):
+    """Table-2 stainless steel (Zhang), the material of the sphere-chain tests."""
+    return materials["steel_t2"]

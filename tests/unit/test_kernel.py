@@ -17,11 +17,6 @@ R = 0.01
 V0 = 0.3
 
 
-@pytest.fixture(scope="module")
-def steel(materials):
-    return materials["steel_t2"]
-
-
 def test_energy_error_below_1e6_at_default_dt(steel):
     # 20 spheres, identical striker, rigid wall: impact, travel, reflection, rebound
     s = sphere_chain(steel, 20, R, V0, wall=True)

@@ -17,6 +17,7 @@ import numpy as np
 import xarray as xr
 
 from granular import __version__
+from granular.laws import registry
 from granular.numerics.integrate import RunResult
 
 __all__ = ["to_dataset", "write_netcdf", "provenance", "git_commit", "study_attrs"]
@@ -80,6 +81,9 @@ def to_dataset(res: RunResult, scene_hash: str = "", scene_name: str = "",
         "particle": ("particle", res.bodies, {"long_name": "body index (0 striker/piston)"}),
         "contact_label": ("contact", np.array([s.link_label[i] for i in res.links], dtype=str),
                           {"long_name": "bodies joined by the contact"}),
+        "contact_kind": ("contact", np.array([registry.kind_of(int(s.kind[i])).name
+                                              for i in res.links], dtype=str),
+                         {"long_name": "link law kind (granular.laws.registry)"}),
         "particle_label": ("particle", np.array([s.body_label[i] for i in res.bodies],
                                                 dtype=str), {"long_name": "body name"}),
         "energy_time": ("energy_time", res.energy[:, 0], {"units": "s",
