@@ -84,3 +84,30 @@ def test_batch_rejects_bad_input(steel):
         run_batch(_members(steel, 2), 1e-3, dt_spread=0.5)
     with pytest.raises(ValueError, match="record.links"):
         run_batch(_members(steel, 2, count=5), 1e-4, Record(links=(10,)))
+
+
+def test_batch_dataset_has_a_member_dimension_with_the_swept_parameters(steel, tmp_path):
+    import xarray as xr
+
+    from granular.io.dataset import batch_dataset, write_netcdf
+
+    vs = np.linspace(0.1, 1.0, 6)
+    b = run_batch([sphere_chain(steel, 20, R, v, wall=True) for v in vs], 6e-4,
+                  Record(links=(5, 15), bodies=(5,), fields=("contact_force",),
+                         interval=1e-6), dt_spread=np.inf)
+    ds = batch_dataset(b, {"striker_velocity": (vs, {"units": "m s-1",
+                                                     "long_name": "striker velocity"})})
+    assert ds.peak_contact_force.dims == ("member", "contact")
+    assert ds.contact_force.dims == ("member", "time", "contact")
+    np.testing.assert_array_equal(ds.striker_velocity.values, vs)
+    np.testing.assert_array_equal(ds.peak_contact_force.values[3], b.members[3].peak_force)
+    assert ds.peak_contact_force.attrs["units"] == "N"
+    assert float(ds.energy_error.max()) == b.energy_error
+    p = write_netcdf(ds, tmp_path / "b.nc")
+    back = xr.load_dataset(p)
+    np.testing.assert_array_equal(back.peak_contact_force.values, ds.peak_contact_force.values)
+    # members in several groups have different sample grids: maxima only
+    b2 = run_batch([sphere_chain(steel, 20, R, v, wall=True) for v in vs], 6e-4,
+                   Record(links=(5,), bodies=(), fields=("contact_force",), interval=1e-6))
+    ds2 = batch_dataset(b2, {"striker_velocity": (vs, {"units": "m s-1"})})
+    assert len(b2.groups) > 1 and "contact_force" not in ds2 and "peak_time" in ds2

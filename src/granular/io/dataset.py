@@ -17,10 +17,13 @@ import numpy as np
 import xarray as xr
 
 from granular import __version__
+from granular.io.variables import attrs
 from granular.laws import registry
+from granular.numerics.batch import BatchResult
 from granular.numerics.integrate import RunResult
 
-__all__ = ["to_dataset", "write_netcdf", "provenance", "git_commit", "study_attrs"]
+__all__ = ["to_dataset", "batch_dataset", "write_netcdf", "provenance", "git_commit",
+           "study_attrs"]
 
 
 @lru_cache(maxsize=1)
@@ -67,64 +70,121 @@ def provenance(res: RunResult, scene_hash: str = "", scene_name: str = "") -> di
     }
 
 
+def _run_variables(res: RunResult) -> tuple[dict, dict]:
+    """Coordinates and data variables of one run, as (name -> (dims, values))."""
+    s = res.system
+    coords = {
+        "time": ("time", res.time),
+        "contact": ("contact", res.links),
+        "particle": ("particle", res.bodies),
+        "contact_label": ("contact", np.array([s.link_label[i] for i in res.links],
+                                              dtype=str)),
+        "contact_kind": ("contact", np.array([registry.kind_of(int(s.kind[i])).name
+                                              for i in res.links], dtype=str)),
+        "particle_label": ("particle", np.array([s.body_label[i] for i in res.bodies],
+                                                dtype=str)),
+        "energy_time": ("energy_time", res.energy[:, 0]),
+    }
+    data = {
+        "peak_contact_force": ("contact", res.peak_force),
+        "peak_time": ("contact", res.peak_force_time),
+        "peak_velocity": ("particle", res.peak_velocity),
+        "peak_velocity_time": ("particle", res.peak_velocity_time),
+        "max_overlap": ("contact", np.maximum(res.dmax[res.links], 0.0)),
+        "mass": ("particle", s.mass[res.bodies]),
+        "spacing": ("contact", s.spacing[res.links]),
+        "kinetic_energy": ("energy_time", res.energy[:, 1]),
+        "potential_energy": ("energy_time", res.energy[:, 2]),
+        "dissipated_energy": ("energy_time", res.energy[:, 3]),
+        "input_work": ("energy_time", res.energy[:, 4]),
+    }
+    if res.contact_force is not None:
+        data["contact_force"] = (("time", "contact"), res.contact_force)
+    if res.velocity is not None:
+        data["velocity"] = (("time", "particle"), res.velocity)
+    if res.displacement is not None:
+        data["displacement"] = (("time", "particle"), res.displacement)
+    return coords, data
+
+
+def _with_attrs(table: dict) -> dict:
+    return {k: (dims, val, attrs(k)) for k, (dims, val) in table.items()}
+
+
 def to_dataset(res: RunResult, scene_hash: str = "", scene_name: str = "",
                extra_attrs: dict | None = None) -> xr.Dataset:
     """Convert a :class:`RunResult` into an xarray Dataset.
 
     Dimensions: ``time`` (R), ``contact`` (recorded links), ``particle`` (recorded
     bodies), ``energy_time`` (C). Peak variables are per recorded contact/particle.
+    Units and long names come from :mod:`granular.io.variables`.
     """
-    s = res.system
-    coords = {
-        "time": ("time", res.time, {"units": "s", "long_name": "time"}),
-        "contact": ("contact", res.links, {"long_name": "contact index (k joins bodies k, k+1)"}),
-        "particle": ("particle", res.bodies, {"long_name": "body index (0 striker/piston)"}),
-        "contact_label": ("contact", np.array([s.link_label[i] for i in res.links], dtype=str),
-                          {"long_name": "bodies joined by the contact"}),
-        "contact_kind": ("contact", np.array([registry.kind_of(int(s.kind[i])).name
-                                              for i in res.links], dtype=str),
-                         {"long_name": "link law kind (granular.laws.registry)"}),
-        "particle_label": ("particle", np.array([s.body_label[i] for i in res.bodies],
-                                                dtype=str), {"long_name": "body name"}),
-        "energy_time": ("energy_time", res.energy[:, 0], {"units": "s",
-                                                          "long_name": "energy sample time"}),
-    }
-    data = {
-        "peak_contact_force": ("contact", res.peak_force,
-                               {"units": "N", "long_name": "maximum contact force"}),
-        "peak_time": ("contact", res.peak_force_time,
-                      {"units": "s", "long_name": "time of maximum contact force"}),
-        "peak_velocity": ("particle", res.peak_velocity,
-                          {"units": "m s-1", "long_name": "maximum particle velocity"}),
-        "peak_velocity_time": ("particle", res.peak_velocity_time,
-                               {"units": "s", "long_name": "time of maximum particle velocity"}),
-        "max_overlap": ("contact", np.maximum(res.dmax[res.links], 0.0),
-                        {"units": "m", "long_name": "largest approach of the contact"}),
-        "mass": ("particle", s.mass[res.bodies], {"units": "kg", "long_name": "body mass"}),
-        "spacing": ("contact", s.spacing[res.links],
-                    {"units": "m", "long_name": "centre distance of the bodies at touch"}),
-        "kinetic_energy": ("energy_time", res.energy[:, 1],
-                           {"units": "J", "long_name": "kinetic energy"}),
-        "potential_energy": ("energy_time", res.energy[:, 2],
-                             {"units": "J", "long_name": "potential energy"}),
-        "dissipated_energy": ("energy_time", res.energy[:, 3],
-                              {"units": "J", "long_name": "energy removed by dissipation"}),
-        "input_work": ("energy_time", res.energy[:, 4],
-                       {"units": "J", "long_name": "work of driven boundaries"}),
-    }
-    if res.contact_force is not None:
-        data["contact_force"] = (("time", "contact"), res.contact_force,
-                                 {"units": "N", "long_name": "contact force (compression > 0)"})
-    if res.velocity is not None:
-        data["velocity"] = (("time", "particle"), res.velocity,
-                            {"units": "m s-1", "long_name": "particle velocity"})
-    if res.displacement is not None:
-        data["displacement"] = (("time", "particle"), res.displacement,
-                                {"units": "m", "long_name": "particle displacement"})
-    ds = xr.Dataset(data, coords=coords)
+    coords, data = _run_variables(res)
+    ds = xr.Dataset(_with_attrs(data), coords=_with_attrs(coords))
     ds.attrs.update(provenance(res, scene_hash, scene_name))
     if extra_attrs:
         ds.attrs.update(extra_attrs)
+    return ds
+
+
+def batch_dataset(batch: BatchResult, parameters: dict[str, tuple[np.ndarray, dict]],
+                  name: str = "batch") -> xr.Dataset:
+    """One dataset for a batch: every run variable gains a leading ``member`` axis,
+    with the swept parameters as coordinates along it.
+
+    Parameters
+    ----------
+    batch : BatchResult
+        Members with the same recorded contacts and particles (same local indices).
+    parameters : dict
+        ``name -> (values (M,), {units, long_name})``: what distinguishes the members.
+    name : str
+        Study name for the attributes.
+
+    Time series are kept only when every member shares one sample grid (one kernel
+    group); otherwise only the per-member maxima, energy errors and energy samples'
+    summaries are stored.
+    """
+    M = len(batch.members)
+    per = [_run_variables(r) for r in batch.members]
+    coords = {"member": ("member", np.arange(M), attrs("member"))}
+    for pname, (vals, pattrs) in parameters.items():
+        vals = np.asarray(vals)
+        if vals.shape != (M,):
+            raise ValueError(f"parameter {pname!r} needs {M} values, got {vals.shape}")
+        coords[pname] = ("member", vals, dict(pattrs))
+    first_c, _ = per[0]
+    for key in ("contact", "particle", "contact_label", "contact_kind", "particle_label"):
+        coords[key] = (first_c[key][0], first_c[key][1], attrs(key))
+    same_grid = all(np.array_equal(p[0]["time"][1], first_c["time"][1]) for p in per)
+    same_E = all(np.array_equal(p[0]["energy_time"][1], first_c["energy_time"][1])
+                 for p in per)
+    if same_grid:
+        coords["time"] = ("time", first_c["time"][1], attrs("time"))
+    if same_E:
+        coords["energy_time"] = ("energy_time", first_c["energy_time"][1],
+                                 attrs("energy_time"))
+    data = {}
+    for key, (dims, _val) in per[0][1].items():
+        dims = (dims,) if isinstance(dims, str) else tuple(dims)
+        if ("time" in dims and not same_grid) or ("energy_time" in dims and not same_E):
+            continue
+        try:
+            stacked = np.stack([p[1][key][1] for p in per])
+        except ValueError:
+            raise ValueError(f"batch members record different shapes of {key!r}: give "
+                             "every member the same record") from None
+        data[key] = (("member", *dims), stacked, attrs(key))
+    data["energy_error"] = ("member", np.array([r.energy_error for r in batch.members]),
+                            attrs("energy_error"))
+    data["stability_margin"] = ("member", np.array([r.stability_margin
+                                                    for r in batch.members]),
+                                attrs("stability_margin"))
+    data["dt"] = ("member", np.array([r.dt for r in batch.members]), attrs("dt"))
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update(study_attrs(batch.members, [], name))
+    ds.attrs["batch_groups"] = len(batch.groups)
+    ds.attrs["step_overhead"] = batch.step_overhead
     return ds
 
 
