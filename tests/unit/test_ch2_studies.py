@@ -5,6 +5,7 @@ import pytest
 
 from granular.core.errors import SceneError
 from granular.figures import ch2 as F
+from granular.measures.humps import first_hump, hump_width
 from granular.studies import ch2
 
 CHAIN = {"a": 0.01905, "length": 0.01905, "strong": {"material": "steel_ch2"},
@@ -14,10 +15,29 @@ CHAIN = {"a": 0.01905, "length": 0.01905, "strong": {"material": "steel_ch2"},
 def test_first_hump_finds_the_incident_pulse_not_the_larger_reflection():
     t = np.linspace(0, 1, 2001)
     F_ = 1.0 * np.exp(-((t - 0.3) / 0.03) ** 2) + 1.5 * np.exp(-((t - 0.7) / 0.03) ** 2)
-    tp, Fp, win = ch2.first_hump(t, F_, 0.2)
-    assert tp == pytest.approx(0.3, abs=1e-5)
-    assert Fp == pytest.approx(1.0, rel=1e-4)
-    assert t[win][-1] < 0.7
+    h = first_hump(t, F_, 0.2)
+    assert h.t_peak == pytest.approx(0.3, abs=1e-5)
+    assert h.peak == pytest.approx(1.0, rel=1e-4)
+    assert t[h.window][-1] < 0.7
+
+
+def test_leading_width_is_smooth_where_a_trailing_tail_makes_the_full_width_jump():
+    """A hump followed by a tail whose first minimum sits near the 5 % level: the full
+    5 % width jumps when the minimum crosses it; the doubled leading half-width does
+    not move (and equals the full width of the bare symmetric hump)."""
+    t = np.linspace(0, 1, 20001)
+    bare = np.cos(np.clip((t - 0.3) / 0.1, -0.5 * np.pi, 0.5 * np.pi)) ** 4
+    h0 = first_hump(t, bare, 0.2)
+    full0 = hump_width(t, bare, h0, 0.05)
+    assert hump_width(t, bare, h0, 0.05, "leading") == pytest.approx(full0, rel=1e-4)
+    widths = {"both": [], "leading": []}
+    for tail in (0.06, 0.1):  # the minimum before the tail: below / above 5 %
+        y = bare + tail * np.exp(-((t - 0.43) / 0.03) ** 2)
+        h = first_hump(t, y, 0.2)
+        for edge in widths:
+            widths[edge].append(hump_width(t, y, h, 0.05, edge))
+    assert abs(widths["both"][1] / widths["both"][0] - 1) > 0.1
+    assert widths["leading"][1] == pytest.approx(widths["leading"][0], rel=1e-3)
 
 
 def test_unknown_configuration_is_a_scene_error():

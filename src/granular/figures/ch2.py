@@ -317,7 +317,8 @@ def values(refs: xr.Dataset, val: xr.Dataset, mp: xr.Dataset, cs: xr.Dataset,
             "note": f"DEM (E_e model), mean first-hump peak force over contacts {lo}-{hi}"}
         out[f"ch2.ls_{tag}_zeta0.1"] = {
             "value": float(r.L5.mean()),
-            "note": f"DEM, width between 5 % points x local speed, contacts {lo}-{hi} "
+            "note": f"DEM, 5 % width (leading half, doubled) x local speed, contacts "
+                    f"{lo}-{hi} "
                     f"(FWHM: {float(r.L50.mean()):.2f} diameters)"}
     out["ch2.v_sw_zeta5"] = {
         "value": float(cs.V_dem.sel(configuration="S-W", zeta=5.0)),

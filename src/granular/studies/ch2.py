@@ -14,17 +14,16 @@ with the study's own block) and returns an xarray Dataset.
   layer-resolving reduced model (:func:`granular.physics.composite.layered_chain`).
 * :func:`static` - Fig. 54 analogue: quasi-static compression of two W-S particles.
 
-Measures (stated once, used by every study)
--------------------------------------------
-* *First hump* of a contact force history: the samples from the first crossing of
-  ``hump_threshold`` x (largest force of that contact) to the next fall below it; its
-  peak time is refined by a parabola through the three samples around the maximum.
-  This is the incident pulse; the wall's reflection comes later.
+Measures (from :mod:`granular.measures`, shared with every chapter)
+-------------------------------------------------------------------
+* *First hump* of a contact force history (:func:`granular.measures.humps.first_hump`,
+  threshold ``hump_threshold``): the incident pulse; the wall's reflection comes later.
 * *Speed* ``V = (j - i) a / (t_j - t_i)`` from the first-hump peak times of probe
   contacts i < j (contact k joins particles k and k + 1).
 * *Force amplitude* ``F_m``: mean first-hump peak over the probe contacts i..j.
-* *Width* ``L_s = T_s V / a`` [diameters], T_s the temporal width of the first hump at
-  contact j between its 5 % points (SPEC); the full width at half maximum is also kept.
+* *Width* ``L_s = T_s V / a`` [diameters], T_s the 5 % width of the first hump at
+  contact j (SPEC), measured on its leading half (:data:`WIDTH_EDGE`); the full width
+  at half maximum is also kept.
 """
 
 from __future__ import annotations
@@ -40,13 +39,14 @@ from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials
 from granular.io.dataset import study_attrs
 from granular.measures import waves
+from granular.measures.humps import first_hump, hump_width
 from granular.numerics.integrate import Numerics, Record, RunResult, run
 from granular.physics import composite as C
 from granular.scene import build_scene
 
 __all__ = [
     "references", "validation", "maps", "core_shell_sweep", "sandwich_sweep",
-    "core_shell_layers", "sandwich_layers", "static", "first_hump", "particle_of",
+    "core_shell_layers", "sandwich_layers", "static", "particle_of",
 ]
 
 CORE_SHELL = ("S-W", "W-S")
@@ -129,46 +129,11 @@ def _duration(p: C.CompositeCylinder, cfg: dict, count: int) -> float:
     return float(cfg["duration_factor"]) * count * p.diameter / v
 
 
-def first_hump(t: np.ndarray, F: np.ndarray, threshold: float) -> tuple[float, float, slice]:
-    """Peak time [s], peak value and sample window of the first hump of ``F``.
-
-    See the module docstring. Raises ValueError if the series never crosses the
-    threshold.
-    """
-    F = np.asarray(F, dtype=float)
-    top = float(F.max())
-    if not top > 0:
-        raise ValueError("the contact never closes")
-    above = F > threshold * top
-    i0 = int(np.argmax(above))
-    rest = np.flatnonzero(~above[i0:])
-    i1 = i0 + (int(rest[0]) if rest.size else F.size - i0)
-    k = i0 + int(np.argmax(F[i0:i1]))
-    tk, Fk = float(t[k]), float(F[k])
-    if 0 < k < F.size - 1:
-        y0, y1, y2 = F[k - 1], F[k], F[k + 1]
-        den = y0 - 2.0 * y1 + y2
-        if den < 0:
-            off = 0.5 * (y0 - y2) / den
-            tk += off * float(t[k + 1] - t[k])
-            Fk = float(y1 - 0.25 * (y0 - y2) * off)
-    # window for widths: from the minimum before the hump to the minimum after it
-    lo = i0
-    while lo > 0 and F[lo - 1] <= F[lo]:
-        lo -= 1
-    hi = i1 - 1
-    while hi < F.size - 1 and F[hi + 1] <= F[hi]:
-        hi += 1
-    return tk, Fk, slice(lo, hi + 1)
-
-
-def _width(t: np.ndarray, F: np.ndarray, win: slice, fraction: float) -> float:
-    seg_t = np.concatenate([[t[win][0] - 1e-12], t[win], [t[win][-1] + 1e-12]])
-    seg = np.concatenate([[0.0], F[win], [0.0]])
-    try:
-        return waves.crossing_width(seg_t, seg, fraction)
-    except ValueError:
-        return float("nan")
+#: The 5 % width L_s is measured on the leading half of the hump (twice the time from the
+#: leading 5 % point to the peak): the trailing 5 % point of the still-forming pulse in
+#: the Palmgren chains jumped between neighbouring contacts (Fig. 7(b, e): 14.8 -> 11.2
+#: and 12.2 -> 6.1 diameters in the S-W chain at zeta = 0.1). The FWHM is full.
+WIDTH_EDGE = "leading"
 
 
 def _measure(res: RunResult, contacts: list[int], probes: tuple[int, int], a: float,
@@ -180,11 +145,11 @@ def _measure(res: RunResult, contacts: list[int], probes: tuple[int, int], a: fl
     for c in contacts:
         peaks[c] = first_hump(t, res.contact_force[:, cols[c]], thr)
     i, j = probes
-    V = waves.speed_from_peaks(peaks[i][0], peaks[j][0], (j - i) * a)
-    Fm = float(np.mean([peaks[c][1] for c in contacts if i <= c <= j]))
+    V = waves.speed_from_peaks(peaks[i].t_peak, peaks[j].t_peak, (j - i) * a)
+    Fm = float(np.mean([peaks[c].peak for c in contacts if i <= c <= j]))
     Fj = res.contact_force[:, cols[j]]
-    w5 = _width(t, Fj, peaks[j][2], 0.05)
-    w50 = _width(t, Fj, peaks[j][2], 0.5)
+    w5 = hump_width(t, Fj, peaks[j], 0.05, WIDTH_EDGE)
+    w50 = hump_width(t, Fj, peaks[j], 0.5)
     return {"V": V, "F_m": Fm, "L5": w5 * V / a, "L50": w50 * V / a, "peaks": peaks}
 
 
@@ -259,11 +224,12 @@ def references(cfg: dict) -> xr.Dataset:
         hashes.append(sc.hash)
         m = _measure(res, contacts, (pi_, pj), a, thr)
         for q, (i, j) in enumerate(pairs):
-            V[k, q] = waves.speed_from_peaks(m["peaks"][i][0], m["peaks"][j][0], (j - i) * a)
+            V[k, q] = waves.speed_from_peaks(m["peaks"][i].t_peak, m["peaks"][j].t_peak,
+                                             (j - i) * a)
         Vvel[k] = waves.speed_from_peaks(res.peak_velocity_time[0], res.peak_velocity_time[1],
                                          (pj - pi_) * a)
         Fm[k] = m["F_m"]
-        F1[k] = m["peaks"][min(contacts)][1]
+        F1[k] = m["peaks"][min(contacts)].peak
         law = p.contact(p)
         Vth[k] = float(C.speed_theory(Fm[k], law.K, p.mass, a))
     target = float(cfg["text_speed_steel"])
@@ -323,8 +289,9 @@ def validation(cfg: dict) -> xr.Dataset:
         results.append(res)
         hashes.append(sc.hash)
         pk = [first_hump(res.time, res.contact_force[:, k], thr) for k in range(len(sensors))]
-        V.append(waves.speed_from_peaks(pk[0][0], pk[1][0], (sensors[1] - sensors[0]) * a))
-        Fm.append([x[1] for x in pk])
+        V.append(waves.speed_from_peaks(pk[0].t_peak, pk[1].t_peak,
+                                        (sensors[1] - sensors[0]) * a))
+        Fm.append([x.peak for x in pk])
         labels.append(row["configuration"])
         zetas.append(float(row["zeta"]))
         Ee.append(p.E_e)
@@ -377,8 +344,8 @@ def maps(cfg: dict) -> xr.Dataset:
         hashes.append(sc.hash)
         nc = count  # contacts 1..count-1 between particles and count (wall); keep 1..count-1
         pk = [first_hump(res.time, res.contact_force[:, c], thr) for c in range(1, nc)]
-        t_pk = np.array([x[0] for x in pk])
-        Fm.append([x[1] for x in pk])
+        t_pk = np.array([x.t_peak for x in pk])
+        Fm.append([x.peak for x in pk])
         # local speed: slope of peak time against contact over +-5 contacts (a least-
         # squares line; single differences jump where a train's pulses trade places)
         v_loc = np.full(t_pk.size, np.nan)
@@ -387,9 +354,10 @@ def maps(cfg: dict) -> xr.Dataset:
             slope = np.polyfit(np.arange(t_pk.size)[w], t_pk[w], 1)[0]
             v_loc[q] = a / slope if slope > 0 else np.nan
         Vloc.append(v_loc)
-        L5.append([_width(res.time, res.contact_force[:, c], pk[c - 1][2], 0.05) * v_loc[c - 1]
+        L5.append([hump_width(res.time, res.contact_force[:, c], pk[c - 1], 0.05, WIDTH_EDGE)
+                   * v_loc[c - 1]
                    / a for c in range(1, nc)])
-        L50.append([_width(res.time, res.contact_force[:, c], pk[c - 1][2], 0.5)
+        L50.append([hump_width(res.time, res.contact_force[:, c], pk[c - 1], 0.5)
                     * v_loc[c - 1] / a for c in range(1, nc)])
         maps_.append(res.contact_force[:, 1:nc])
         times = res.time if times is None or res.time.size < times.size else times
@@ -402,7 +370,7 @@ def maps(cfg: dict) -> xr.Dataset:
             "F_m": (("configuration", "contact"), np.array(Fm),
                     {"units": "N", "long_name": "first-hump force peak"}),
             "L5": (("configuration", "contact"), np.array(L5),
-                   {"units": "1", "long_name": "width between 5 % points x local speed, "
+                   {"units": "1", "long_name": "5 % width (leading half, doubled) x local speed, "
                                                "diameters"}),
             "L50": (("configuration", "contact"), np.array(L50),
                     {"units": "1", "long_name": "FWHM x local speed, diameters"}),
@@ -450,7 +418,7 @@ def _sweep(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Datas
     meta = {"V_dem": ("m s-1", "DEM speed between the probe contacts"),
             "V_theory": ("m s-1", "long-wave speed, Eq. 24, at the DEM amplitude"),
             "F_m": ("N", "mean first-hump force peak at the probes"),
-            "L5": ("1", "width between 5 % points at the far probe, diameters"),
+            "L5": ("1", "5 % width (leading half, doubled) at the far probe, diameters"),
             "E_e": ("Pa", "effective modulus (Eq. 18)"), "m_t": ("kg", "particle mass (Eq. 20)")}
     ds = xr.Dataset({q: (("configuration", key), v, {"units": meta[q][0],
                                                      "long_name": meta[q][1]})
@@ -517,7 +485,7 @@ def _layers(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Data
             results.append(res)
             hashes.append(h)
             # F_ref: amplitude at contact 1 (particles 1-2) of the E_e chain
-            F_ref = first_hump(res.time, res.contact_force[:, 0], thr)[1]
+            F_ref = first_hump(res.time, res.contact_force[:, 0], thr).peak
             lc = C.layered_chain(p, count, smat, float(st["diameter"]),
                                  float(st["velocity"]), F_ref)
             links = [int(lc.contact_links[c]) for c in [1] + list(range(pi_, pj + 1))]
@@ -533,7 +501,7 @@ def _layers(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Data
             res_l.links = np.array([1] + list(range(pi_, pj + 1)))
             ml = _measure(res_l, list(range(pi_, pj + 1)), (pi_, pj), p.diameter, thr)
             F1_e[ci, k] = F_ref
-            F1_l[ci, k] = first_hump(res_l.time, res_l.contact_force[:, 0], thr)[1]
+            F1_l[ci, k] = first_hump(res_l.time, res_l.contact_force[:, 0], thr).peak
             Dstr[ci, k] = float(lc.boundary_deformation(res_l.displacement, 1, True)[:, -1].max())
             V_e[ci, k], F_e[ci, k] = m["V"], m["F_m"]
             V_l[ci, k], F_l[ci, k] = ml["V"], ml["F_m"]

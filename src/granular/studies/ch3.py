@@ -37,60 +37,27 @@ from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials, resolve_material
 from granular.io.dataset import study_attrs
 from granular.measures import waves
+from granular.measures.humps import first_hump
 from granular.numerics.integrate import Numerics, Record, RunResult, choose_dt, run
 from granular.physics import equivalence as eq
 from granular.physics import theory
 from granular.scene import build_scene
 
-__all__ = ["first_hump", "hump_peak", "chain_scene", "sensor", "groups", "decay"]
+__all__ = ["hump_peak", "chain_scene", "sensor", "groups", "decay"]
 
 
 # ----------------------------------------------------------------------------- helpers
-def first_hump(y: np.ndarray, fraction: float) -> tuple[int, int]:
-    """Index range ``[i0, i1)`` of the first hump of ``y`` above ``fraction * max(y)``.
-
-    Parameters
-    ----------
-    y : ndarray (R,)
-    fraction : float
-        In (0, 1).
-    """
-    y = np.asarray(y, dtype=float)
-    thr = fraction * float(np.max(y))
-    if not thr > 0:
-        raise ValueError("the record has no positive hump")
-    above = y > thr
-    i0 = int(np.argmax(above))
-    rest = np.flatnonzero(~above[i0:])
-    i1 = y.size if rest.size == 0 else i0 + int(rest[0])
-    return i0, i1
-
-
 def hump_peak(t: np.ndarray, y: np.ndarray, fraction: float) -> tuple[float, float]:
-    """Time [s] and value of the maximum of the first hump, parabola-refined.
-
-    Parameters
-    ----------
-    t, y : ndarray (R,)
-        Uniformly sampled record.
-    fraction : float
-        Hump threshold as a fraction of the record's maximum.
-    """
-    i0, i1 = first_hump(y, fraction)
-    k = i0 + int(np.argmax(y[i0:i1]))
-    if k == 0 or k == y.size - 1:
-        raise ValueError("the first hump's maximum is at the end of the record")
-    ym, y0, yp = float(y[k - 1]), float(y[k]), float(y[k + 1])
-    den = ym - 2.0 * y0 + yp
-    off = 0.0 if den == 0.0 else 0.5 * (ym - yp) / den
-    h = float(t[k + 1] - t[k])
-    return float(t[k]) + off * h, y0 - 0.25 * (ym - yp) * off
+    """Time [s] and value of the first hump's maximum
+    (:func:`granular.measures.humps.first_hump`)."""
+    h = first_hump(t, y, fraction)
+    return h.t_peak, h.peak
 
 
 def _hump_fwhm(t: np.ndarray, y: np.ndarray, fraction: float) -> float:
     """Full width at half maximum [s] of the first hump."""
-    _, i1 = first_hump(y, fraction)
-    stop = min(y.size, i1 + 1)
+    h = first_hump(t, y, fraction)
+    stop = min(y.size, h.stop + 1)
     return waves.crossing_width(t[:stop], y[:stop], 0.5)
 
 
