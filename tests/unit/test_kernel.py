@@ -352,3 +352,11 @@ def test_constant_external_force_gives_exact_free_fall():
     np.testing.assert_allclose(res.velocity[:, 0], g * res.time, rtol=1e-12, atol=1e-15)
     assert res.energy_error < 1e-12
     assert res.momentum_error < 1e-12
+
+
+def test_a_record_interval_below_the_step_is_refused(steel):
+    from granular.core.errors import SceneError
+
+    s = sphere_chain(steel, 5, R, V0, wall=True)
+    with pytest.raises(SceneError, match="record.interval: must be at least the time step"):
+        run(s, 1e-4, Record(fields=("velocity",), interval=1e-15))

@@ -65,7 +65,22 @@ BAD = [
     (("duration",), 0.0, "duration", "> 0"),
     (("duration",), KeyError, "duration", "required"),
     (("striker", "velocity"), KeyError, "striker.velocity", "required"),
-    (("striker", "velocity"), float("nan"), "striker.velocity", "finite"),
+    (("striker", "velocity"), float("nan"), "striker.velocity", "[-10000.0, 10000.0] (m/s)"),
+    (("striker", "velocity"), 1e300, "striker.velocity", "[-10000.0, 10000.0] (m/s)"),
+    (("precompression",), 1e300, "precompression", "[0.0, 1000000000000.0] (N)"),
+    (("gaps",), 5, "gaps", "must be a list"),
+    (("gaps",), True, "gaps", "must be a list"),
+    (("gaps",), 0, "gaps", "must be a list"),
+    (("particles", 0, "contact"), {"law": "tabulated", "approach": [0, 1e-6],
+                                    "force": [1.0, 2.0]}, "particles[0].contact",
+     "first point must be (0 m, 0 N)"),
+    (("particles", 0, "contact"), {"law": "tabulated", "approach": [0, 1e-6]},
+     "particles[0].contact.force", "required"),
+    (("particles", 0, "contact"), {"law": "elastoplastic", "k": 1e6, "yield_force": 5.0,
+                                    "hardening": 2e6}, "particles[0].contact.hardening",
+     "[0.0, 1000000.0)"),
+    (("particles", 0, "contact"), {"law": "viscous", "k": 1.0}, "particles[0].contact.law",
+     "must be one of"),
     (("striker", "velocity"), 0.0, "striker.velocity", "!= 0"),
     (("end", "type"), "sponge", "end.type", "one of"),
     (("numerics",), {"safety": 0.5}, "numerics.safety", "(1.0"),
@@ -202,3 +217,22 @@ def test_scene_hash_tracks_content(materials):
     b = _with(("particles", 0, "material"), inline)
     b["striker"]["material"] = inline
     assert build_scene(b, materials).hash == a
+
+
+def test_scene_laws_of_every_kind(materials):
+    """A group law, an explicit contact and the wall contact as a table, a power law
+    and an elastic-plastic bond: each reaches the system with its kind and parameters."""
+    scene = _with(("particles", 0, "contact"), {"law": "tabulated",
+                                                "approach": [0.0, 1e-6, 4e-6],
+                                                "force": [0.0, 10.0, 90.0]}, )
+    scene["contacts"] = [{"index": 2, "law": "elastoplastic", "k": 1e7, "yield_force": 50.0,
+                          "hardening": 1e6},
+                         {"index": 3, "k": 5e8, "n": 1.2}]
+    s = build_scene(scene, materials).system
+    kinds = [int(k) for k in s.kind]
+    assert kinds[1] == LinkKind.TABULATED and kinds[4] == LinkKind.TABULATED
+    assert kinds[2] == LinkKind.ELASTOPLASTIC and kinds[3] == LinkKind.POWER
+    assert s.law(2).params == (1e7, 50.0, 50.0, 1e6)
+    assert s.law(1).force(4e-6) == pytest.approx(90.0, rel=1e-12)
+    assert s.law(1).valid_approach == 4e-6
+    assert s.stateful and s.dissipative

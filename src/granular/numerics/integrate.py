@@ -39,7 +39,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from granular.core.errors import RunRefused
+from granular.core.errors import RunRefused, SceneError
 from granular.core.system import System
 from granular.numerics import kernel
 
@@ -337,6 +337,10 @@ def run_checked(s: System, duration: float, record: Record | None = None,
                          "would run them backwards")
     inv_m = s.inv_mass
     dt, dt_crit0 = choose_dt(s, duration, numerics, inv_m)
+    if record.interval is not None and record.interval < 0.5 * dt:
+        raise SceneError("record.interval", f"must be at least the time step {dt:.3e} s "
+                                            f"(samples are whole steps), got "
+                                            f"{record.interval:.3e} s")
     res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress, members)
     refined = 0
     while (check and numerics.dt is None and refined < numerics.refinements
