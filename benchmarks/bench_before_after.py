@@ -15,8 +15,10 @@ one, each in its own subprocess (so each imports its own package and numba cache
   ``system.concatenate`` in both trees, and ``run_batch`` where it exists;
 * ``granular run examples/steel_chain.yaml`` (the CLI, whole process).
 
-Best of ``--repeat`` timings; the Markdown table goes to stdout and
-benchmarks/before_after.md.
+Times are CPU seconds of the measuring process (``time.process_time``; the CLI: the
+child's user + system time), so other load on the machine inflates them little; best
+of ``--repeat`` timings per round, the trees alternating over ``--rounds``. The
+Markdown table goes to stdout and benchmarks/before_after.md.
 """
 
 from __future__ import annotations
@@ -71,7 +73,11 @@ for name, e in (("hertz", 1.5), ("palmgren", 10 / 9), ("power", 2.5)):
         num = Numerics(dt=T / steps, energy_tolerance=1.0, min_stability_margin=1.0,
                        energy_samples=10)
         rec = Record(links=(), bodies=(), fields=())
-        w = best(lambda: run(s, T, rec, num, check=False).wall_time)
+        def call():
+            t0 = time.process_time()
+            run(s, T, rec, num, check=False)
+            return time.process_time() - t0
+        w = best(call)
         out[f"loaded {name} N={n} (particle-steps/s)"] = s.n_bodies * steps / w
 
 for name, e in (("hertz", 1.5), ("palmgren", 10 / 9), ("power", 2.5)):
@@ -79,18 +85,18 @@ for name, e in (("hertz", 1.5), ("palmgren", 10 / 9), ("power", 2.5)):
     rec = Record(links=(50, 90), bodies=(50, 90), fields=("contact_force",),
                  interval=1e-6)
     def call():
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         run(s, 1.5e-3, rec)
-        return time.perf_counter() - t0
+        return time.process_time() - t0
     out[f"impact {name} N=100, whole run (s)"] = best(call)
 
 systems = [sphere_chain(steel, 30, R, v, wall=True) for v in np.linspace(0.1, 1.0, 100)]
 batch, _, _ = concatenate(systems)
 rec = Record(links=(), bodies=(), fields=())
 def call_cat():
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     run(batch, 1e-3, rec)
-    return time.perf_counter() - t0
+    return time.process_time() - t0
 out["batch 100x30, concatenate + run (s)"] = best(call_cat)
 try:
     from granular.numerics.batch import run_batch
@@ -99,9 +105,9 @@ except ImportError:
 if run_batch is not None:
     recm = Record(links=(10, 20), bodies=(), fields=())
     def call_b():
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         run_batch(systems, 1e-3, recm)
-        return time.perf_counter() - t0
+        return time.process_time() - t0
     out["batch 100x30, run_batch (s)"] = best(call_b)
 print(json.dumps(out))
 '''
@@ -118,10 +124,13 @@ def measure(src: Path, repeat: int) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         best = float("inf")
         for _ in range(repeat + 1):
-            t0 = time.perf_counter()
+            # CPU time of the child (user + system): robust to other load on the machine
+            r0 = os.times()
             subprocess.run(cli + ["run", str(scene), "-o", f"{tmp}/o.nc"], env=env,
                            check=True, capture_output=True)
-            best = min(best, time.perf_counter() - t0)
+            r1 = os.times()
+            best = min(best, (r1.children_user - r0.children_user)
+                       + (r1.children_system - r0.children_system))
     out["granular run examples/steel_chain.yaml (s)"] = best
     return out
 
@@ -130,14 +139,21 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--before", default="c223535")
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--rounds", type=int, default=2)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         wt = Path(tmp) / "before"
         subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "-q", "--detach",
                         str(wt), args.before], check=True)
         try:
-            before = measure(wt / "src", args.repeat)
-            after = measure(ROOT / "src", args.repeat)
+            # alternate the trees over the rounds, keep the best of each
+            before: dict = {}
+            after: dict = {}
+            for _ in range(args.rounds):
+                for tree, acc in ((wt / "src", before), (ROOT / "src", after)):
+                    for k, v in measure(tree, args.repeat).items():
+                        better = max if "steps/s" in k else min
+                        acc[k] = better(acc.get(k, v), v)
         finally:
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force",
                             str(wt)], check=False)
