@@ -190,8 +190,10 @@ class System:
         cut = np.flatnonzero(np.diff(self.kind)) + 1
         seg = np.concatenate([[0], cut, [self.n_links]]).astype(np.int64)
         seg_kind = self.kind[seg[:-1]] if self.n_links else np.zeros(0, dtype=np.int64)
+        bond = self.bonded
         return Links(self.left, self.right, self.kind, self.P, S, self.gap, dash,
-                     np.ascontiguousarray(self.P[:, 0]), seg, seg_kind.astype(np.int64))
+                     np.ascontiguousarray(self.P[:, 0]), seg, seg_kind.astype(np.int64),
+                     bond, np.where(bond, 0.0, self.gap))
 
     def _eval(self, u: np.ndarray):
         from granular.numerics.kernel import eval_links

@@ -234,8 +234,8 @@ def _generate_loops(ks: tuple[LawKind, ...]) -> str:
         return out + tail
 
     lines = per_segment(
-        ["def each_force(u, left, right, P, S, gap, seg, seg_kind, F, dmax, track):"],
-        ["d = u[left[l]] - u[right[l]]{gap}",
+        ["def each_force_chain(u, P, S, gap, seg, seg_kind, F, dmax, track):"],
+        ["d = u[l] - u[l + 1]{gap}",
          "F[l] = k{i}_force_inl(P, S, l, d)",
          "if track:",
          "    dmax[l] = max(dmax[l], d)"], [""])
@@ -265,7 +265,8 @@ def _generate_loops(ks: tuple[LawKind, ...]) -> str:
 def dispatch() -> SimpleNamespace:
     """Numba dispatch functions over all registered kinds (built once; freezes the
     registry). Attributes: the names of :data:`FUNCTIONS`, plus ``bonded(kind)``,
-    ``n_state(kind)``, the by-kind loops ``each_force``, ``each_force_scatter``,
+    ``n_state(kind)``, the by-kind loops ``each_force_chain`` (link l joins bodies l
+    and l + 1), ``each_force_scatter`` (any topology),
     ``each_energy`` (per batch member) and ``each_energy_sum``
     (:func:`_generate_loops`), ``codes`` and ``source`` (the generated code)."""
     if _FROZEN:
@@ -282,7 +283,7 @@ def dispatch() -> SimpleNamespace:
             ns[f"k{i}_{fn}_inl"] = nb.njit(inline="always")(getattr(k, fn).py_func)
     exec(compile(src, "<granular.laws.registry dispatch>", "exec"), ns)  # noqa: S102
     out = SimpleNamespace(source=src, codes={k.name: i for i, k in enumerate(ks)})
-    for fn in [*FUNCTIONS, "bonded", "n_state", "each_force", "each_force_scatter",
+    for fn in [*FUNCTIONS, "bonded", "n_state", "each_force_chain", "each_force_scatter",
                "each_energy", "each_energy_sum"]:
         opts = {"inline": "always"} if fn in _INLINE else {}
         setattr(out, fn, nb.njit(**opts)(ns[fn]))

@@ -445,9 +445,11 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
                     np.zeros((nrec, bodies.size) if rec_v else (0, 0)),
                     np.zeros((nrec, bodies.size) if rec_u else (0, 0)),
                     np.zeros(nrec), chk, np.zeros((nchk + 1, M, 5)), member_b, member_l)
+    Lk = s.links()
     Pk = kernel.Peaks(links, bodies, np.zeros(links.size), np.zeros(links.size),
                       np.zeros(bodies.size), np.zeros(bodies.size),
-                      np.full(s.n_links, -np.inf), np.zeros(s.n_bodies))
+                      np.full(s.n_links, -np.inf), np.zeros(s.n_bodies),
+                      s.left[links], s.right[links], Lk.gap_eff[links])
     nb_, nl = s.n_bodies, s.n_links
     W = kernel.Work(np.zeros(nl), np.zeros(nb_), np.zeros(nb_), np.zeros(links.size),
                     np.zeros(links.size), np.zeros(bodies.size), np.zeros(bodies.size),
@@ -456,7 +458,6 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
     u = s.u0.copy()
     v = s.v0.copy()
     B = _bodies(s, inv_m)
-    Lk = s.links()
     Fl = _flags(s, nsteps)
     kin = np.flatnonzero(inv_m == 0.0).astype(np.int64)
     t0 = _time.perf_counter()

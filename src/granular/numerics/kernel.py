@@ -11,14 +11,15 @@ The arrays travel in a few named tuples (numba types them field by field):
 * :data:`Links` ``(left, right, kind, P, S, gap, dash, K0, seg, seg_kind)``: bodies
   int64[L], kind codes int64[L], parameters P float64[L, kp], state S float64[L, ks]
   (committed at full steps), gap and dashpot float64[L], K0 = P[:, 0] contiguous for
-  the Hertz loop, and the runs of consecutive links of one kind (links ``seg[g]`` to
-  ``seg[g+1]`` have kind ``seg_kind[g]``) for the generated loops;
+  the Hertz loop, the runs of consecutive links of one kind (links ``seg[g]`` to
+  ``seg[g+1]`` have kind ``seg_kind[g]``) for the generated loops, and per link
+  whether its kind is a bond (bool[L]) and its effective gap (0 for bonds);
 * :data:`Flags` ``(use_ext, use_fric, use_onsite, use_dash, stateful, layout)``:
   optional terms are tested once per step around their own loops, so a scene that
   does not use one pays one predictable branch per step, nothing per body or link;
 * :data:`Rec` (time series and energy samples), :data:`Peaks` (maxima tracked every
-  step, largest approach, impulses) and :data:`Work` (what a run carries from one
-  chunk of steps to the next).
+  step, largest approach, impulses; the tracked links' bodies and effective gaps) and
+  :data:`Work` (what a run carries from one chunk of steps to the next).
 
 A run is :func:`start`, then :func:`advance` over consecutive chunks of steps (the
 driver in :mod:`granular.numerics.integrate` sizes them so that an interrupt or a
@@ -47,23 +48,22 @@ _force = law.force
 _energy = law.energy
 _stiffness = law.stiffness
 _update = law.update
-_bonded = law.bonded
 _n_state = law.n_state
 _softening = law.softening
 _d_energy = law.approach_for_energy
 _d_force = law.approach_for_force
-_each_force = law.each_force
 _each_force_scatter = law.each_force_scatter
+_each_force_chain = law.each_force_chain
 _each_energy = law.each_energy
 _each_energy_sum = law.each_energy_sum
 _HERTZ = law.codes["hertz"]
 
 Bodies = namedtuple("Bodies", "mass inv_mass f_ext fric onsite")
-Links = namedtuple("Links", "left right kind P S gap dash K0 seg seg_kind")
+Links = namedtuple("Links", "left right kind P S gap dash K0 seg seg_kind bond gap_eff")
 Flags = namedtuple("Flags", "use_ext use_fric use_onsite use_dash stateful layout")
 Rec = namedtuple("Rec", "every links bodies F v u out_F out_v out_u out_t chk_every out_E "
                  "member_b member_l")
-Peaks = namedtuple("Peaks", "links bodies F F_t V V_t dmax impulse")
+Peaks = namedtuple("Peaks", "links bodies F F_t V V_t dmax impulse lleft lright lgap")
 Work = namedtuple("Work", "F f fd D1 R1 V1 A1 acc wk pin ke pe cnt")
 
 # Link layouts (see link_layout)
@@ -92,13 +92,11 @@ def link_layout(left: np.ndarray, right: np.ndarray, kind: np.ndarray, n_bodies:
     return CHAIN if L >= CHAIN_MIN_LINKS else GENERAL
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _approach(u, Lk, l):
-    """Approach of link l [m]: compression > 0, net of the gap for contacts."""
-    d = u[Lk.left[l]] - u[Lk.right[l]]
-    if not _bonded(Lk.kind[l]):
-        d -= Lk.gap[l]
-    return d
+    """Approach of link l [m]: compression > 0, net of the gap for contacts (bonds have
+    ``gap_eff = 0``; a per-link kind lookup here measured ~100 ns a call)."""
+    return u[Lk.left[l]] - u[Lk.right[l]] - Lk.gap_eff[l]
 
 
 @nb.njit(cache=True)
@@ -127,8 +125,9 @@ def link_forces(u, v, B, Lk, use_ext, use_dash, F, f, fd, dmax, track):
     for i in range(nb_):
         f[i] = 0.0
     if use_ext:
+        f_ext = B.f_ext
         for i in range(nb_):
-            f[i] = B.f_ext[i]
+            f[i] = f_ext[i]
     _each_force_scatter(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind, F,
                         f, dmax, track)
     if use_dash:
@@ -138,13 +137,19 @@ def link_forces(u, v, B, Lk, use_ext, use_dash, F, f, fd, dmax, track):
 @nb.njit(cache=True)
 def _dashpot_forces(u, v, Lk, fd):
     """Dashpot force ``c (v_l - v_r)`` of every closed link (bonds: always) on the bodies."""
+    _dashpot(u, v, Lk.left, Lk.right, Lk.bond, Lk.gap_eff, Lk.dash, fd)
+
+
+@nb.njit(cache=True)
+def _dashpot(u, v, left, right, bond, gap_eff, dash, fd):
+    """:func:`_dashpot_forces` on arrays passed one by one (the step loop's form)."""
     for i in range(fd.size):
         fd[i] = 0.0
-    for l in range(Lk.left.size):
-        i = Lk.left[l]
-        j = Lk.right[l]
-        if _approach(u, Lk, l) > 0.0 or _bonded(Lk.kind[l]):
-            c = Lk.dash[l] * (v[i] - v[j])
+    for l in range(left.size):
+        i = left[l]
+        j = right[l]
+        if bond[l] or u[i] - u[j] - gap_eff[l] > 0.0:
+            c = dash[l] * (v[i] - v[j])
             fd[i] -= c
             fd[j] += c
 
@@ -156,12 +161,12 @@ def chain_forces(u, v, B, Lk, use_ext, use_dash, F, f, fd, dmax, track):
     The forces are gathered, ``f_i = F_(i-1) - F_i``, instead of scattered. The
     all-Hertz chain has its own branch-free copy of this loop in :func:`_forces`.
     """
-    _each_force(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind, F, dmax,
-                track)
+    _each_force_chain(u, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind, F, dmax, track)
     _gather(F, f)
     if use_ext:
+        f_ext = B.f_ext
         for i in range(f.size):
-            f[i] += B.f_ext[i]
+            f[i] += f_ext[i]
     if use_dash:
         _dashpot_forces(u, v, Lk, fd)
 
@@ -211,16 +216,19 @@ def energies(u, v, B, Lk, use_ext, member_b, member_l, ke, pe):
     """Kinetic energy of mobile bodies and potential energy (links + f_ext) [J] of
     each batch member, into ``ke`` and ``pe`` (float64[M]); ``member_b`` (int64[B])
     and ``member_l`` (int64[L]) give the member of each body and link."""
+    inv_mass = B.inv_mass
+    mass = B.mass
+    f_ext = B.f_ext
     if ke.size == 1:
         # a single chain: plain sums (no member indirection)
         k = 0.0
         for i in range(u.size):
-            if B.inv_mass[i] > 0.0:
-                k += 0.5 * B.mass[i] * v[i] * v[i]
+            if inv_mass[i] > 0.0:
+                k += 0.5 * mass[i] * v[i] * v[i]
         p = _each_energy_sum(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind)
         if use_ext:
             for i in range(u.size):
-                p -= B.f_ext[i] * u[i]
+                p -= f_ext[i] * u[i]
         ke[0] = k
         pe[0] = p
         return
@@ -228,13 +236,13 @@ def energies(u, v, B, Lk, use_ext, member_b, member_l, ke, pe):
         ke[m] = 0.0
         pe[m] = 0.0
     for i in range(u.size):
-        if B.inv_mass[i] > 0.0:
-            ke[member_b[i]] += 0.5 * B.mass[i] * v[i] * v[i]
+        if inv_mass[i] > 0.0:
+            ke[member_b[i]] += 0.5 * mass[i] * v[i] * v[i]
     _each_energy(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind, member_l,
                  pe)
     if use_ext:
         for i in range(u.size):
-            pe[member_b[i]] -= B.f_ext[i] * u[i]
+            pe[member_b[i]] -= f_ext[i] * u[i]
 
 
 @nb.njit(cache=True)
@@ -357,37 +365,66 @@ def _kick(v, f, fd, use_dash, B, use_fric, use_onsite, h, first, impulse, member
 @nb.njit(cache=True, inline="always")
 def _sample_energy(c, t, u, v, B, Lk, use_ext, Rc, W):
     """Energy sample c: (t, KE, PE, W_diss, W_in) per member into Rc.out_E[c, m, :];
-    returns False when the state is no longer finite.
+    returns False when the state is no longer finite. (For the step loop, which has
+    the arrays at hand, see :func:`_energy_row`.)"""
+    return _energy_row(c, t, u, v, B.mass, B.inv_mass, B.f_ext, use_ext, Lk.left, Lk.right,
+                       Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind, Rc.member_b, Rc.member_l,
+                       W.ke, W.pe, W.acc, Rc.out_E)
 
-    Inlined (with :func:`energies`): a call would pass some forty arrays, and numba's
-    reference counting of each made a sample cost ~3 us against ~0.5 us inlined.
-    """
-    energies(u, v, B, Lk, use_ext, Rc.member_b, Rc.member_l, W.ke, W.pe)
+
+@nb.njit(cache=True, inline="always")
+def _energy_row(c, t, u, v, mass, inv_mass, f_ext, use_ext, left, right, P, S, gap, seg,
+                seg_kind, member_b, member_l, ke, pe, acc, out):
+    """:func:`_sample_energy` on arrays passed one by one: in numba each read of a named
+    tuple's array field costs a reference count, and a sample read some twenty of them
+    (measured: 1.6 against 0.7 us for a 100-sphere chain)."""
+    if ke.size == 1:
+        k = 0.0
+        for i in range(u.size):
+            if inv_mass[i] > 0.0:
+                k += 0.5 * mass[i] * v[i] * v[i]
+        p = _each_energy_sum(u, left, right, P, S, gap, seg, seg_kind)
+        if use_ext:
+            for i in range(u.size):
+                p -= f_ext[i] * u[i]
+        ke[0] = k
+        pe[0] = p
+    else:
+        for m in range(ke.size):
+            ke[m] = 0.0
+            pe[m] = 0.0
+        for i in range(u.size):
+            if inv_mass[i] > 0.0:
+                ke[member_b[i]] += 0.5 * mass[i] * v[i] * v[i]
+        _each_energy(u, left, right, P, S, gap, seg, seg_kind, member_l, pe)
+        if use_ext:
+            for i in range(u.size):
+                pe[member_b[i]] -= f_ext[i] * u[i]
     ok = True
-    for m in range(W.ke.size):
-        Rc.out_E[c, m, 0] = t
-        Rc.out_E[c, m, 1] = W.ke[m]
-        Rc.out_E[c, m, 2] = W.pe[m]
-        Rc.out_E[c, m, 3] = W.acc[m, 0]
-        Rc.out_E[c, m, 4] = W.acc[m, 1]
-        if not (math.isfinite(W.ke[m]) and math.isfinite(W.pe[m])):
+    for m in range(ke.size):
+        out[c, m, 0] = t
+        out[c, m, 1] = ke[m]
+        out[c, m, 2] = pe[m]
+        out[c, m, 3] = acc[m, 0]
+        out[c, m, 4] = acc[m, 1]
+        if not (math.isfinite(ke[m]) and math.isfinite(pe[m])):
             ok = False
     return ok
 
 
-@nb.njit(cache=True)
-def _record(r, t, u, v, F, Rc):
-    """Time-series sample r at time t."""
-    Rc.out_t[r] = t
-    if Rc.F:
-        for k in range(Rc.links.size):
-            Rc.out_F[r, k] = F[Rc.links[k]]
-    if Rc.v:
-        for k in range(Rc.bodies.size):
-            Rc.out_v[r, k] = v[Rc.bodies[k]]
-    if Rc.u:
-        for k in range(Rc.bodies.size):
-            Rc.out_u[r, k] = u[Rc.bodies[k]]
+@nb.njit(cache=True, inline="always")
+def _record(r, t, u, v, F, rF, rv, ru, links, bodies, out_t, out_F, out_v, out_u):
+    """Time-series sample r at time t (arrays passed one by one: see :func:`advance`)."""
+    out_t[r] = t
+    if rF:
+        for k in range(links.size):
+            out_F[r, k] = F[links[k]]
+    if rv:
+        for k in range(bodies.size):
+            out_v[r, k] = v[bodies[k]]
+    if ru:
+        for k in range(bodies.size):
+            out_u[r, k] = u[bodies[k]]
 
 
 @nb.njit(cache=True)
@@ -415,7 +452,8 @@ def start(u, v, B, Lk, Fl, kin_idx, Rc, Pk, W):
     for k in range(kin_idx.size):
         ik = kin_idx[k]
         W.acc[Rc.member_b[ik], 2] -= W.f[ik] * v[ik]
-    _record(0, 0.0, u, v, W.F, Rc)
+    _record(0, 0.0, u, v, W.F, Rc.F, Rc.v, Rc.u, Rc.links, Rc.bodies, Rc.out_t, Rc.out_F,
+            Rc.out_v, Rc.out_u)
     _sample_energy(0, 0.0, u, v, B, Lk, Fl.use_ext, Rc, W)
     W.cnt[0] = 1  # next record row
     W.cnt[1] = 1  # next energy row
@@ -473,13 +511,64 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     use_dash = Fl.use_dash
     acc = W.acc
     pin = W.pin
+    single = pin.size == 1  # one chain, not a batch
+    wk = W.wk
     mb = Rc.member_b
+    ml = Rc.member_l
+    impulse = Pk.impulse
+    # every field of the named tuples is read here, once: in numba each read of a
+    # tuple's array field takes a reference (an atomic increment and decrement), which
+    # in the step loop measured ~100 ns per access
+    use_ext = Fl.use_ext
+    use_fric = Fl.use_fric
+    use_onsite = Fl.use_onsite
+    stateful = Fl.stateful
+    layout = Fl.layout
+    every = Rc.every
+    chk_every = Rc.chk_every
+    rF = Rc.F
+    rv = Rc.v
+    ru = Rc.u
+    rlinks = Rc.links
+    rbodies = Rc.bodies
+    out_t = Rc.out_t
+    out_F = Rc.out_F
+    out_v = Rc.out_v
+    out_u = Rc.out_u
+    pk_links = Pk.links
+    pk_bodies = Pk.bodies
+    lleft = Pk.lleft
+    lright = Pk.lright
+    lgap = Pk.lgap
+    peakF = Pk.F
+    peakF_t = Pk.F_t
+    peakV = Pk.V
+    peakV_t = Pk.V_t
+    D1 = W.D1
+    R1 = W.R1
+    V1 = W.V1
+    A1 = W.A1
+    kind = Lk.kind
+    P = Lk.P
+    S = Lk.S
+    left = Lk.left
+    right = Lk.right
+    gap_l = Lk.gap
+    bond = Lk.bond
+    gap_eff = Lk.gap_eff
+    dash = Lk.dash
+    seg = Lk.seg
+    seg_kind = Lk.seg_kind
+    mass = B.mass
+    ke_m = W.ke
+    pe_m = W.pe
+    out_E = Rc.out_E
     r = W.cnt[0]
     c = W.cnt[1]
     # Without velocity-dependent terms the closing half kick of a substep and the
     # opening half kick of the next act with the same forces: they are applied as one
     # pass (fused with the drift), which halves the passes over the bodies for small N.
-    fast = not (use_dash or Fl.use_fric or Fl.use_onsite)
+    fast = not (use_dash or use_fric or use_onsite)
     for step in range(step0 + 1, step1 + 1):
         pend = 0.0
         for sub in range(subs.size):
@@ -493,16 +582,16 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     v[i] += kk * f[i] * inv_mass[i]
                     u[i] += h * v[i]
             else:
-                _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, True,
-                      Pk.impulse, mb, acc, W.wk)
+                _kick(v, f, fd, use_dash, B, use_fric, use_onsite, hh, True, impulse, mb,
+                      acc, wk)
                 # drift (kinematic bodies move at their own constant velocity)
                 for i in range(nbod):
                     u[i] += h * v[i]
             if kin_idx.size > 0:
                 for k in range(kin_idx.size):
-                    Pk.impulse[kin_idx[k]] += hh * f[kin_idx[k]]
+                    impulse[kin_idx[k]] += hh * f[kin_idx[k]]
             last = sub == subs.size - 1
-            if Fl.layout == CHAIN_HERTZ:
+            if layout == CHAIN_HERTZ:
                 # The hottest case, written out here rather than called: on local
                 # arrays LLVM proves the loop free of aliasing and vectorizes it
                 # (measured: 5.7e8 against 1.4e8 particle-steps/s at N = 20). Same law
@@ -515,26 +604,52 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     for l in range(nl):
                         dmax[l] = max(dmax[l], u[l] - u[l + 1] - gap[l])
                 _gather(F, f)
-                if Fl.use_ext:
+                if use_ext:
                     for i in range(nbod):
                         f[i] += f_ext[i]
                 if use_dash:
-                    _dashpot_forces(u, v, Lk, fd)
-            elif Fl.layout == CHAIN:
-                chain_forces(u, v, B, Lk, Fl.use_ext, use_dash, F, f, fd, dmax, last)
+                    _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
+            elif layout == CHAIN:
+                # plain chain of other or mixed kinds: by-kind loops, then gather
+                _each_force_chain(u, P, S, gap_l, seg, seg_kind, F, dmax, last)
+                _gather(F, f)
+                if use_ext:
+                    for i in range(nbod):
+                        f[i] += f_ext[i]
+                if use_dash:
+                    _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
             else:
-                link_forces(u, v, B, Lk, Fl.use_ext, use_dash, F, f, fd, dmax, last)
+                # any topology: by-kind loops that scatter onto the bodies
+                if use_ext:
+                    for i in range(nbod):
+                        f[i] = f_ext[i]
+                else:
+                    for i in range(nbod):
+                        f[i] = 0.0
+                _each_force_scatter(u, left, right, P, S, gap_l, seg, seg_kind, F, f, dmax,
+                                    last)
+                if use_dash:
+                    _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
             if kin_idx.size > 0:
                 # input work of the kinematic bodies, trapezoidal in their power
-                for m in range(pin.size):
-                    pin[m] = 0.0
-                for k in range(kin_idx.size):
-                    ik = kin_idx[k]
-                    Pk.impulse[ik] += hh * f[ik]
-                    pin[mb[ik]] -= f[ik] * v[ik]
-                for m in range(pin.size):
-                    acc[m, 1] += hh * (acc[m, 2] + pin[m])
-                    acc[m, 2] = pin[m]
+                if single:
+                    p_in = 0.0
+                    for k in range(kin_idx.size):
+                        ik = kin_idx[k]
+                        impulse[ik] += hh * f[ik]
+                        p_in -= f[ik] * v[ik]
+                    acc[0, 1] += hh * (acc[0, 2] + p_in)
+                    acc[0, 2] = p_in
+                else:
+                    for m in range(pin.size):
+                        pin[m] = 0.0
+                    for k in range(kin_idx.size):
+                        ik = kin_idx[k]
+                        impulse[ik] += hh * f[ik]
+                        pin[mb[ik]] -= f[ik] * v[ik]
+                    for m in range(pin.size):
+                        acc[m, 1] += hh * (acc[m, 2] + pin[m])
+                        acc[m, 2] = pin[m]
             if fast:
                 pend = hh
             else:
@@ -544,12 +659,12 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     # half-step dashpot force, then evaluate the dashpot there
                     for i in range(nbod):
                         vstar[i] = v[i] + hh * (f[i] + fd[i]) * inv_mass[i]
-                    _dashpot_forces(u, vstar, Lk, fd)
-                _kick(v, f, fd, use_dash, B, Fl.use_fric, Fl.use_onsite, hh, False,
-                      Pk.impulse, mb, acc, W.wk)
+                    _dashpot(u, vstar, left, right, bond, gap_eff, dash, fd)
+                _kick(v, f, fd, use_dash, B, use_fric, use_onsite, hh, False, impulse, mb,
+                      acc, wk)
                 if use_dash:
                     # the next opening kick uses the dashpot at the full-step velocity
-                    _dashpot_forces(u, v, Lk, fd)
+                    _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
         if fast:
             for i in range(nbod):
                 v[i] += pend * f[i] * inv_mass[i]
@@ -557,44 +672,46 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
         t = step * dt
         # --- maxima between steps (force is non-decreasing in the approach at the
         # state the step was taken with, committed below)
-        for k in range(Pk.links.size):
-            l = Pk.links[k]
-            dn = _approach(u, Lk, l)
-            rn = v[Lk.left[l]] - v[Lk.right[l]]
-            if W.R1[k] > 0.0 and rn <= 0.0:
-                dm, sx = _hermite_max(W.D1[k], W.R1[k], dn, rn, dt)
-                Fm = _force(Lk.kind[l], Lk.P, Lk.S, l, dm)
-                if Fm > Pk.F[k]:
-                    Pk.F[k] = Fm
-                    Pk.F_t[k] = t - dt + sx * dt
-            W.D1[k] = dn
-            W.R1[k] = rn
-        for k in range(Pk.bodies.size):
-            b = Pk.bodies[k]
+        for k in range(pk_links.size):
+            # tracked links' bodies and gaps are copied into Pk (no kind lookup here)
+            dn = u[lleft[k]] - u[lright[k]] - lgap[k]
+            rn = v[lleft[k]] - v[lright[k]]
+            if R1[k] > 0.0 and rn <= 0.0:
+                l = pk_links[k]
+                dm, sx = _hermite_max(D1[k], R1[k], dn, rn, dt)
+                Fm = _force(kind[l], P, S, l, dm)
+                if Fm > peakF[k]:
+                    peakF[k] = Fm
+                    peakF_t[k] = t - dt + sx * dt
+            D1[k] = dn
+            R1[k] = rn
+        for k in range(pk_bodies.size):
+            b = pk_bodies[k]
             vn = v[b]
             an = (f[b] + (fd[b] if use_dash else 0.0)) * inv_mass[b]
-            if W.A1[k] > 0.0 and an <= 0.0:
-                vm, sx = _hermite_max(W.V1[k], W.A1[k], vn, an, dt)
-                if vm > Pk.V[k]:
-                    Pk.V[k] = vm
-                    Pk.V_t[k] = t - dt + sx * dt
-            W.V1[k] = vn
-            W.A1[k] = an
+            if A1[k] > 0.0 and an <= 0.0:
+                vm, sx = _hermite_max(V1[k], A1[k], vn, an, dt)
+                if vm > peakV[k]:
+                    peakV[k] = vm
+                    peakV_t[k] = t - dt + sx * dt
+            V1[k] = vn
+            A1[k] = an
         # --- commit the state of state-carrying links (full steps only)
-        if Fl.stateful:
+        if stateful:
             for l in range(nl):
-                kd = Lk.kind[l]
+                kd = kind[l]
                 if _n_state(kd) > 0:
                     d = _approach(u, Lk, l)
-                    e0 = _energy(kd, Lk.P, Lk.S, l, d)
-                    _update(kd, Lk.P, Lk.S, l, d)
-                    acc[Rc.member_l[l], 0] += e0 - _energy(kd, Lk.P, Lk.S, l, d)
+                    e0 = _energy(kd, P, S, l, d)
+                    _update(kd, P, S, l, d)
+                    acc[ml[l], 0] += e0 - _energy(kd, P, S, l, d)
 
-        if step % Rc.every == 0:
-            _record(r, t, u, v, F, Rc)
+        if step % every == 0:
+            _record(r, t, u, v, F, rF, rv, ru, rlinks, rbodies, out_t, out_F, out_v, out_u)
             r += 1
-        if step % Rc.chk_every == 0:
-            ok = _sample_energy(c, t, u, v, B, Lk, Fl.use_ext, Rc, W)
+        if step % chk_every == 0:
+            ok = _energy_row(c, t, u, v, mass, inv_mass, f_ext, use_ext, left, right, P, S,
+                             gap_l, seg, seg_kind, mb, ml, ke_m, pe_m, acc, out_E)
             c += 1
             if not ok:
                 _keep(W, F, f, fd, r, c)
@@ -667,7 +784,7 @@ def approach_bound(Lk, u0, energy, f_tot):
     for l in range(nl):
         kd = Lk.kind[l]
         d0 = _approach(u0, Lk, l)
-        if not _bonded(kd):
+        if not Lk.bond[l]:
             d0 = max(d0, 0.0)
         e = energy + _energy(kd, Lk.P, Lk.S, l, d0)
         b = _d_energy(kd, Lk.P, l, e)
