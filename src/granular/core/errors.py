@@ -1,12 +1,15 @@
 """Exceptions raised by the package.
 
 Every user-facing failure is one of these, so the CLI and the pipeline can turn it into
-a one-line message that names the offending key and the allowed range.
+a one-line message that names the offending key (or path) and what is allowed. The CLI
+maps them to exit codes: :class:`SceneError` 2 (bad input), :class:`RunRefused` 3
+(numerical refusal), :class:`OutputError` 4 (the filesystem failed), and
+:class:`Interrupted` 128 + the signal number.
 """
 
 from __future__ import annotations
 
-__all__ = ["GranularError", "SceneError", "RunRefused"]
+__all__ = ["GranularError", "SceneError", "RunRefused", "OutputError", "Interrupted"]
 
 
 class GranularError(Exception):
@@ -14,12 +17,13 @@ class GranularError(Exception):
 
 
 class SceneError(GranularError, ValueError):
-    """A scene (or config slice) is invalid.
+    """A scene (or config slice, or input file) is invalid.
 
     Parameters
     ----------
     key : str
-        Dotted path of the offending entry, e.g. ``"particles[0].diameter"``.
+        Dotted path of the offending entry, e.g. ``"particles[0].diameter"``, or the
+        name of the input (``"scene"``, ``"materials"``, ``"output"``).
     message : str
         What is wrong and what is allowed, e.g. ``"must be > 0 (m), got -1"``.
     """
@@ -35,3 +39,43 @@ class RunRefused(GranularError, RuntimeError):
 
     Nothing is written for a refused run.
     """
+
+
+class OutputError(GranularError, OSError):
+    """Writing a result failed (permissions, missing folder, full disk, ...).
+
+    Parameters
+    ----------
+    path : str
+        The output path as the user gave it.
+    message : str
+        What failed, e.g. ``"cannot create a file in /proc (No such file or directory)"``.
+    """
+
+    def __init__(self, path: str, message: str) -> None:
+        self.path = path
+        self.message = message
+        super().__init__(f"{path}: {message}")
+
+
+class Interrupted(KeyboardInterrupt):
+    """A run was stopped by a signal (SIGINT, SIGTERM, SIGHUP).
+
+    Derives from :class:`KeyboardInterrupt` (not :class:`Exception`), so that code which
+    cleans up on Ctrl-C cleans up on these too and no ``except Exception`` swallows it.
+
+    Parameters
+    ----------
+    signum : int
+        The signal received.
+    """
+
+    def __init__(self, signum: int) -> None:
+        import signal
+
+        self.signum = int(signum)
+        try:
+            self.signame = signal.Signals(signum).name
+        except ValueError:
+            self.signame = f"signal {signum}"
+        super().__init__(self.signame)
