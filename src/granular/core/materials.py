@@ -14,9 +14,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from granular.core.errors import SceneError
+from granular.io.safety import escape, load_yaml_file, show
 
 __all__ = ["Material", "default_materials_path", "load_materials", "resolve_material"]
 
@@ -66,12 +65,21 @@ def default_materials_path() -> Path:
 @lru_cache(maxsize=8)
 def _load(path: str) -> dict[str, Material]:
     p = Path(path)
-    if not p.is_file():
-        raise SceneError("materials", f"material table not found at {p} (set GRANULAR_MATERIALS)")
-    raw = yaml.safe_load(p.read_text()) or {}
+    if not p.exists():
+        raise SceneError("materials", f"material table not found at {escape(str(p), 200)} "
+                                      "(set GRANULAR_MATERIALS or give --materials)")
+    raw = load_yaml_file(p, "materials")
+    if raw is None:
+        raw = {}
+    if not isinstance(raw, dict):
+        raise SceneError("materials", f"{escape(str(p), 200)} must be a mapping of material "
+                                      "names to {E, rho, nu}, got " + show(raw))
     table: dict[str, Material] = {}
     for name, entry in raw.items():
-        table[name] = check_material(entry, f"materials.{name}", name=name)
+        if not isinstance(name, str) or not name or len(name) > 100:
+            raise SceneError("materials", f"material names must be text of 1 to 100 "
+                                          f"characters, got {show(name)}")
+        table[name] = check_material(entry, f"materials.{escape(name, 100)}", name=name)
     return table
 
 
@@ -92,13 +100,13 @@ def load_materials(path: str | Path | None = None) -> dict[str, Material]:
 
 def _positive(value: Any, key: str, unit: str) -> float:
     if isinstance(value, bool):
-        raise SceneError(key, f"must be a number > 0 ({unit}), got {value!r}")
+        raise SceneError(key, f"must be a number > 0 ({unit}), got {show(value)}")
     try:
         x = float(value)
-    except (TypeError, ValueError):
-        raise SceneError(key, f"must be a number > 0 ({unit}), got {value!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise SceneError(key, f"must be a number > 0 ({unit}), got {show(value)}") from None
     if not math.isfinite(x) or x <= 0.0:
-        raise SceneError(key, f"must be a finite number > 0 ({unit}), got {value!r}")
+        raise SceneError(key, f"must be a finite number > 0 ({unit}), got {show(value)}")
     return x
 
 
@@ -107,9 +115,10 @@ def check_material(entry: Any, key: str, name: str = "inline") -> Material:
     if not isinstance(entry, dict):
         raise SceneError(key, "must be a mapping with E [Pa], rho [kg/m^3], nu [-]")
     allowed = {"E", "rho", "nu", "source", "description"}
-    unknown = sorted(set(entry) - allowed)
+    unknown = sorted((k for k in entry if k not in allowed), key=str)
     if unknown:
-        raise SceneError(f"{key}.{unknown[0]}", f"unknown key; allowed: {sorted(allowed)}")
+        raise SceneError(f"{key}.{escape(str(unknown[0]), 40)}",
+                         f"unknown key; allowed: {sorted(allowed)}")
     for k in ("E", "rho", "nu"):
         if k not in entry:
             raise SceneError(f"{key}.{k}", "required")
@@ -119,11 +128,11 @@ def check_material(entry: Any, key: str, name: str = "inline") -> Material:
         if isinstance(entry["nu"], bool):
             raise TypeError
         nu = float(entry["nu"])
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise SceneError(f"{key}.nu",
-                         f"must be a number in (-1, 0.5), got {entry['nu']!r}") from None
+                         f"must be a number in (-1, 0.5), got {show(entry['nu'])}") from None
     if not (-1.0 < nu < 0.5):
-        raise SceneError(f"{key}.nu", f"must be in (-1, 0.5), got {entry['nu']!r}")
+        raise SceneError(f"{key}.nu", f"must be in (-1, 0.5), got {show(entry['nu'])}")
     return Material(name=name, E=E, rho=rho, nu=nu, source=str(entry.get("source", "")))
 
 
@@ -131,6 +140,6 @@ def resolve_material(spec: Any, key: str, table: dict[str, Material]) -> Materia
     """Turn a scene's material entry (a name or an inline mapping) into a Material."""
     if isinstance(spec, str):
         if spec not in table:
-            raise SceneError(key, f"unknown material {spec!r}; known: {sorted(table)}")
+            raise SceneError(key, f"unknown material {show(spec)}; known: {sorted(table)}")
         return table[spec]
     return check_material(spec, key)

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from granular.core.errors import SceneError
+from granular.io.safety import show
 
 __all__ = ["number", "positive", "nonnegative", "in_range", "integer", "mapping",
            "required", "choice", "mass_in_range", "MASS_RANGE"]
@@ -17,27 +18,27 @@ __all__ = ["number", "positive", "nonnegative", "in_range", "integer", "mapping"
 def number(x: Any, key: str, what: str) -> float:
     """A finite float; accepts numeric strings such as YAML's '1e-3'."""
     if isinstance(x, bool):
-        raise SceneError(key, f"must be {what}, got {x!r}")
+        raise SceneError(key, f"must be {what}, got {show(x)}")
     try:
         v = float(x)
-    except (TypeError, ValueError):
-        raise SceneError(key, f"must be {what}, got {x!r}") from None
+    except (TypeError, ValueError, OverflowError):  # OverflowError: int beyond 1e308
+        raise SceneError(key, f"must be {what}, got {show(x)}") from None
     if not math.isfinite(v):
-        raise SceneError(key, f"must be {what}, got {x!r}")
+        raise SceneError(key, f"must be {what}, got {show(x)}")
     return v
 
 
 def positive(x: Any, key: str, unit: str) -> float:
     v = number(x, key, f"a finite number > 0 ({unit})")
     if v <= 0:
-        raise SceneError(key, f"must be > 0 ({unit}), got {x!r}")
+        raise SceneError(key, f"must be > 0 ({unit}), got {show(x)}")
     return v
 
 
 def nonnegative(x: Any, key: str, unit: str) -> float:
     v = number(x, key, f"a finite number >= 0 ({unit})")
     if v < 0:
-        raise SceneError(key, f"must be >= 0 ({unit}), got {x!r}")
+        raise SceneError(key, f"must be >= 0 ({unit}), got {show(x)}")
     return v
 
 
@@ -47,7 +48,7 @@ def in_range(x: Any, key: str, lo: float, hi: float, unit: str, lo_open: bool = 
     rb = ")" if hi_open else "]"
     v = number(x, key, f"a number in {lb}{lo}, {hi}{rb} ({unit})")
     if (v < lo or v > hi) or (lo_open and v == lo) or (hi_open and v == hi):
-        raise SceneError(key, f"must be in {lb}{lo}, {hi}{rb} ({unit}), got {x!r}")
+        raise SceneError(key, f"must be in {lb}{lo}, {hi}{rb} ({unit}), got {show(x)}")
     return v
 
 
@@ -57,20 +58,22 @@ def integer(x: Any, key: str, lo: int, hi: int | None = None) -> int:
             x = int(x)
         else:
             rng = f">= {lo}" if hi is None else f"in [{lo}, {hi}]"
-            raise SceneError(key, f"must be an integer {rng}, got {x!r}")
+            raise SceneError(key, f"must be an integer {rng}, got {show(x)}")
     x = int(x)
     if x < lo or (hi is not None and x > hi):
         rng = f">= {lo}" if hi is None else f"in [{lo}, {hi}]"
-        raise SceneError(key, f"must be an integer {rng}, got {x!r}")
+        raise SceneError(key, f"must be an integer {rng}, got {show(x)}")
     return x
 
 
 def mapping(x: Any, key: str, allowed: set[str]) -> dict:
     if not isinstance(x, dict):
         raise SceneError(key, f"must be a mapping with keys from {sorted(allowed)}")
-    unknown = sorted(set(x) - allowed)
+    unknown = sorted((k for k in x if k not in allowed), key=str)
     if unknown:
-        raise SceneError(f"{key}.{unknown[0]}" if key else unknown[0],
+        name = show(unknown[0], 40) if not isinstance(unknown[0], str) else show(unknown[0],
+                                                                                 40)[1:-1]
+        raise SceneError(f"{key}.{name}" if key else name,
                          f"unknown key; allowed: {sorted(allowed)}")
     return x
 
@@ -83,7 +86,7 @@ def required(d: dict, k: str, key: str, what: str) -> Any:
 
 def choice(x: Any, key: str, allowed: tuple[str, ...]) -> str:
     if x not in allowed:
-        raise SceneError(key, f"must be one of {list(allowed)}, got {x!r}")
+        raise SceneError(key, f"must be one of {list(allowed)}, got {show(x)}")
     return str(x)
 
 
