@@ -7,9 +7,7 @@ in the global attributes.
 
 from __future__ import annotations
 
-import os
 import subprocess
-import tempfile
 from functools import lru_cache
 from pathlib import Path
 
@@ -17,6 +15,7 @@ import numpy as np
 import xarray as xr
 
 from granular import __version__
+from granular.io.atomic import write_atomic
 from granular.numerics.integrate import RunResult
 
 __all__ = ["to_dataset", "write_netcdf", "provenance", "git_commit", "study_attrs"]
@@ -124,25 +123,34 @@ def to_dataset(res: RunResult, scene_hash: str = "", scene_name: str = "",
     return ds
 
 
-def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
-    """Write ``ds`` to ``path`` atomically.
+def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None) -> Path:
+    """Write ``ds`` to ``path`` atomically (see :mod:`granular.io.atomic`).
 
     The data go to a temporary file in the same folder, which replaces ``path`` only
-    once complete: a failed write leaves no file, and an existing file stays intact
-    until the new one is whole.
+    once complete: a failed or interrupted write leaves no file, and an existing file
+    stays intact until the new one is whole. The netCDF library runs in a child process
+    (``isolate``), so Ctrl-C or SIGTERM stops a large write at once instead of
+    deadlocking in it. A symbolic link is written through; a replaced file keeps its
+    permission bits.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+    path : str or Path
+    isolate : bool, optional
+        See :func:`granular.io.atomic.write_atomic`.
+
+    Returns
+    -------
+    Path
+        The file written.
+
+    Raises
+    ------
+    OutputError
+        The filesystem refused the file.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        ds.to_netcdf(tmp, engine="netcdf4")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return write_atomic(lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"), path, isolate)
 
 
 def study_attrs(results: list[RunResult], hashes: list[str], name: str) -> dict:
