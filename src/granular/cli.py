@@ -1,69 +1,297 @@
 """Command line: ``granular run SCENE.yaml -o OUT.nc`` and ``granular check SCENE.yaml``.
 
-Exit codes: 0 success; 2 invalid scene or arguments (one line naming the key and the
-allowed range); 3 the run was refused (unstable or inaccurate). Nothing is written
-unless the run succeeds.
+Every failure ends in one line on stderr naming the key or the path and what is
+allowed, with the exit status of its kind (no traceback unless ``--debug``):
+
+====  ==========================================================================
+0     success
+1     internal error (a bug: rerun with ``--debug`` and report the traceback)
+2     bad input: scene, material table, arguments, output path given
+3     the run was refused by the numerical checks (or would be too large)
+4     the output could not be written (folder, permissions, space)
+130   interrupted by SIGINT (Ctrl-C); 143 SIGTERM; 129 SIGHUP
+====  ==========================================================================
+
+Nothing is written unless the run succeeds; an existing output is replaced only by a
+complete new file (see :mod:`granular.io.atomic`).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import inspect
+import math
+import os
+import signal
 import sys
+import time
+import warnings
 from pathlib import Path
+from typing import IO, Any, NoReturn
 
-from granular.core.errors import GranularError, RunRefused, SceneError
+from granular import __version__
+from granular.core.errors import Interrupted, OutputError, RunRefused, SceneError
+from granular.io.safety import escape
 
-__all__ = ["main"]
+__all__ = ["main", "EXIT_INPUT", "EXIT_REFUSED", "EXIT_IO", "EXIT_INTERNAL"]
+
+EXIT_INTERNAL = 1
+EXIT_INPUT = 2
+EXIT_REFUSED = 3
+EXIT_IO = 4
+
+_DESCRIPTION = ("Run a granular chain described in a YAML scene file and write a netCDF "
+                "dataset, or check the scene. Exit status: 0 success, 2 bad input, 3 run "
+                "refused by the numerical checks, 4 output not writable, 130/143 "
+                "interrupted (SIGINT/SIGTERM), 1 internal error.")
+_EPILOG = "Scene format and examples: README.md, section 'Running your own chain'."
+
+
+class _UsageError(Exception):
+    """Bad command-line arguments (argparse's complaint, as one line)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise _UsageError(message)
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="granular", description=__doc__.splitlines()[0])
-    sub = p.add_subparsers(dest="cmd", required=True)
-    r = sub.add_parser("run", help="integrate a scene and write a netCDF dataset")
-    r.add_argument("scene", type=Path)
-    r.add_argument("-o", "--output", type=Path, required=True, help="output .nc file")
-    r.add_argument("--materials", type=Path, default=None, help="material table (YAML)")
-    c = sub.add_parser("check", help="validate a scene and print its time step")
-    c.add_argument("scene", type=Path)
-    c.add_argument("--materials", type=Path, default=None)
+    p = _Parser(prog="granular", description=_DESCRIPTION, epilog=_EPILOG)
+    p.add_argument("--version", action="version", version=f"granular-chains {__version__}")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--materials", type=Path, default=None, metavar="FILE",
+                        help="material table (YAML; default: config/materials.yaml or "
+                             "$GRANULAR_MATERIALS)")
+    common.add_argument("--debug", action="store_true",
+                        help="show the Python traceback of a failure")
+    sub = p.add_subparsers(dest="cmd", required=True, metavar="COMMAND",
+                           parser_class=_Parser)
+    r = sub.add_parser("run", parents=[common], description="Integrate a scene and write "
+                       "its dataset (atomically) to OUT.nc.",
+                       help="integrate a scene and write a netCDF dataset")
+    r.add_argument("scene", type=Path, metavar="SCENE.yaml")
+    r.add_argument("-o", "--output", type=Path, required=True, metavar="OUT.nc",
+                   help="output file (.nc); replaced only by a complete new file")
+    c = sub.add_parser("check", parents=[common], description="Validate a scene and print "
+                       "its time step and number of steps; nothing is written.",
+                       help="validate a scene and print its time step")
+    c.add_argument("scene", type=Path, metavar="SCENE.yaml")
     return p
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    try:
-        from granular.core.materials import load_materials
-        from granular.io.dataset import to_dataset, write_netcdf
-        from granular.numerics.integrate import choose_dt, run
-        from granular.scene import load_scene
+# ----------------------------------------------------------------------------- signals
+_CAUGHT = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP"))
+                if s is not None)
+_first_signal: list[int] = []
 
-        mats = load_materials(args.materials) if args.materials else None
-        scene = load_scene(args.scene, mats)
-        if args.cmd == "check":
-            dt, dt_crit = choose_dt(scene.system, scene.duration, scene.numerics)
-            print(f"{scene.name}: {scene.n_particles} particles, {scene.system.n_links} "
-                  f"contacts, dt = {dt:.3e} s (limit {dt_crit:.3e} s), "
-                  f"{int(scene.duration / dt) + 1} steps")
-            return 0
-        if args.output.suffix != ".nc":
-            raise SceneError("output", f"must end in .nc, got {str(args.output)!r}")
-        if args.output.is_dir():
-            raise SceneError("output", f"{str(args.output)!r} is a directory")
-        res = run(scene.system, scene.duration, scene.record, scene.numerics)
-        write_netcdf(to_dataset(res, scene.hash, scene.name), args.output)
-        print(f"{args.output}: {res.nsteps} steps of {res.dt:.3e} s, energy error "
-              f"{res.energy_error:.1e}, stability margin {res.stability_margin:.0f}, "
-              f"{res.wall_time:.2f} s")
+
+def _on_signal(signum: int, _frame: Any) -> None:
+    if _first_signal:  # already stopping: let the cleanup finish
+        return
+    _first_signal.append(signum)
+    raise Interrupted(signum)
+
+
+def _install_signal_handlers() -> None:
+    """SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` (a signal ignored when the
+    process started, as under ``nohup``, stays ignored)."""
+    _first_signal.clear()
+    for sig in _CAUGHT:
+        try:
+            if signal.getsignal(sig) is signal.SIG_IGN:
+                continue
+            signal.signal(sig, _on_signal)
+        except (ValueError, OSError):  # not the main thread
+            pass
+
+
+# ----------------------------------------------------------------------------- progress
+class _Progress:
+    """A progress line on a terminal: ``steps done / total (percent), ETA``.
+
+    Silent unless ``stream`` is a terminal and the run has lasted ``after`` seconds;
+    redrawn at most every ``every`` seconds; erased by :meth:`close`.
+    """
+
+    def __init__(self, stream: IO[str], after: float = 2.0, every: float = 0.25) -> None:
+        try:
+            self.enabled = stream.isatty()
+        except (AttributeError, ValueError):
+            self.enabled = False
+        self.stream = stream
+        self.after = after
+        self.every = every
+        self.start = time.monotonic()
+        self.pass_start = self.start
+        self.last_draw = 0.0
+        self.last_done = -1
+        self.npass = 1
+        self.drawn = False
+
+    def __call__(self, done: int, total: int) -> None:
+        if not self.enabled:
+            return
+        now = time.monotonic()
+        if done < self.last_done:  # the run is repeated with a finer step
+            self.npass += 1
+            self.pass_start = now
+        self.last_done = done
+        if now - self.start < self.after or now - self.last_draw < self.every or total <= 0:
+            return
+        self.last_draw = now
+        frac = min(1.0, done / total)
+        elapsed = now - self.pass_start
+        eta = elapsed * (1.0 - frac) / frac if frac > 0 else math.inf
+        eta_s = "?" if not math.isfinite(eta) else (f"{eta:.0f} s" if eta < 120
+                                                     else f"{eta / 60:.0f} min")
+        again = f" (pass {self.npass}, finer step)" if self.npass > 1 else ""
+        self.stream.write(f"\rgranular: {done}/{total} steps ({100 * frac:.0f} %), "
+                          f"ETA {eta_s}{again}\x1b[K")
+        self.stream.flush()
+        self.drawn = True
+
+    def close(self) -> None:
+        if self.drawn:
+            self.stream.write("\r\x1b[K")
+            self.stream.flush()
+            self.drawn = False
+
+
+# ----------------------------------------------------------------------------- commands
+def _time_step(scene: Any) -> tuple[float, float, int]:
+    """The scene's step, its limit and step count, or a refusal naming the cause."""
+    from granular.numerics.integrate import choose_dt
+
+    dt, dt_crit = choose_dt(scene.system, scene.duration, scene.numerics)
+    if not (math.isfinite(dt) and dt > 0.0):
+        raise RunRefused(f"the time step underflows to {dt:.3g} s (stability limit "
+                         f"{dt_crit:.3g} s): the scene's energy or stiffness is beyond double "
+                         "precision; check striker.velocity or piston.velocity, "
+                         "precompression and the contact laws")
+    steps = math.ceil(scene.duration / dt - 1e-9)
+    interval = scene.record.interval
+    if interval is not None and interval < dt:
+        raise SceneError("record.interval", f"{interval:.3g} s is shorter than the time step "
+                                            f"{dt:.3g} s; give at least the time step, or "
+                                            "leave it out to record every step")
+    return dt, dt_crit, max(1, steps)
+
+
+def _materials_path(args: argparse.Namespace) -> Path:
+    from granular.core.materials import default_materials_path
+
+    return args.materials if args.materials is not None else default_materials_path()
+
+
+def _execute(args: argparse.Namespace) -> int:
+    from granular.core.materials import load_materials
+    from granular.io.atomic import check_output
+    from granular.scene.load import read_scene_file
+
+    raw = read_scene_file(args.scene)
+    mats = load_materials(args.materials) if args.materials is not None else None
+    target = None
+    if args.cmd == "run":
+        target = check_output(args.output, inputs=[("scene", args.scene),
+                                                   ("materials", _materials_path(args))])
+    # the numerical core (numba) is loaded only for an input that passed the checks above
+    from granular.scene.build import build_scene
+
+    scene = build_scene(raw, mats)
+    dt, dt_crit, steps = _time_step(scene)
+    if args.cmd == "check":
+        print(f"{escape(scene.name, 200)}: {scene.n_particles} particles, "
+              f"{scene.system.n_links} contacts, dt = {dt:.3e} s (limit {dt_crit:.3e} s), "
+              f"{steps} steps")
         return 0
+    from granular.io.dataset import to_dataset, write_netcdf
+    from granular.numerics.integrate import run
+
+    progress = _Progress(sys.stderr)
+    kwargs = {"progress": progress} if "progress" in inspect.signature(run).parameters else {}
+    try:
+        res = run(scene.system, scene.duration, scene.record, scene.numerics, **kwargs)
+    finally:
+        progress.close()
+    write_netcdf(to_dataset(res, scene.hash, scene.name), target)
+    print(f"{escape(str(args.output), 200)}: {res.nsteps} steps of {res.dt:.3e} s, energy "
+          f"error {res.energy_error:.1e}, stability margin {res.stability_margin:.0f}, "
+          f"{res.wall_time:.2f} s")
+    return 0
+
+
+def _say(kind: str, message: str) -> None:
+    try:
+        sys.stderr.write(f"granular: {kind}: {escape(message, 600)}\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; returns the exit status (see the module docstring)."""
+    _install_signal_handlers()
+    debug = "--debug" in (sys.argv[1:] if argv is None else argv)
+    if not debug:  # numpy's overflow warnings would add lines to the one-line promise
+        warnings.simplefilter("ignore")
+    try:
+        try:
+            args = _parser().parse_args(argv)
+        except SystemExit as exc:  # --help, --version
+            return int(exc.code or 0)
+        return _execute(args)
+    except _UsageError as exc:
+        if debug:
+            raise
+        _say("error", f"{exc} (see granular --help)")
+        return EXIT_INPUT
+    except Interrupted as exc:
+        _say("interrupted", f"{exc.signame}; nothing was written")
+        if debug:
+            raise
+        return 128 + exc.signum
+    except KeyboardInterrupt:  # arrived before the handlers were in place
+        _say("interrupted", "SIGINT; nothing was written")
+        return 128 + int(signal.SIGINT)
     except SceneError as exc:
-        print(f"granular: error: {exc}", file=sys.stderr)
-        return 2
+        if debug:
+            raise
+        _say("error", str(exc))
+        return EXIT_INPUT
     except RunRefused as exc:
-        print(f"granular: refused: {exc}", file=sys.stderr)
-        return 3
-    except GranularError as exc:  # pragma: no cover - other package errors
-        print(f"granular: error: {exc}", file=sys.stderr)
-        return 2
+        if debug:
+            raise
+        _say("refused", str(exc))
+        return EXIT_REFUSED
+    except OutputError as exc:
+        if debug:
+            raise
+        _say("error", f"output {exc}")
+        return EXIT_IO
+    except BrokenPipeError:  # stdout closed early (granular check s.yaml | head -c0)
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + 13
+    except MemoryError:
+        if debug:
+            raise
+        _say("refused", "out of memory; record less (raise record.interval, record fewer "
+                        "particles and contacts) or shorten the run")
+        return EXIT_REFUSED
+    except OSError as exc:
+        if debug:
+            raise
+        where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
+        _say("error", f"I/O error{where}: {exc.strerror or exc}")
+        return EXIT_IO
+    except Exception as exc:  # a bug: one line, the traceback with --debug
+        if debug:
+            raise
+        _say("internal error", f"{type(exc).__name__}: {exc} (rerun with --debug for the "
+                               "traceback and report it)")
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":  # pragma: no cover
