@@ -18,21 +18,19 @@ complete new file (see :mod:`granular.io.atomic`).
 
 from __future__ import annotations
 
-import argparse
-import contextlib
-import inspect
 import math
-import os
 import signal
 import sys
-import time
-import warnings
-from pathlib import Path
-from typing import IO, Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
-from granular import __version__
 from granular.core.errors import Interrupted, OutputError, RunRefused, SceneError
-from granular.io.safety import escape
+
+if TYPE_CHECKING:
+    import argparse
+    from typing import IO
+
+# Only the modules above are imported before main() installs its signal handlers; the
+# rest (argparse, yaml, numpy, numba) load after, so an early Ctrl-C is caught too.
 
 __all__ = ["main", "EXIT_INPUT", "EXIT_REFUSED", "EXIT_IO", "EXIT_INTERNAL"]
 
@@ -52,12 +50,16 @@ class _UsageError(Exception):
     """Bad command-line arguments (argparse's complaint, as one line)."""
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> NoReturn:
-        raise _UsageError(message)
-
-
 def _parser() -> argparse.ArgumentParser:
+    import argparse
+    from pathlib import Path
+
+    from granular import __version__
+
+    class _Parser(argparse.ArgumentParser):
+        def error(self, message: str) -> NoReturn:
+            raise _UsageError(message)
+
     p = _Parser(prog="granular", description=_DESCRIPTION, epilog=_EPILOG)
     p.add_argument("--version", action="version", version=f"granular-chains {__version__}")
     common = argparse.ArgumentParser(add_help=False)
@@ -116,6 +118,9 @@ class _Progress:
     """
 
     def __init__(self, stream: IO[str], after: float = 2.0, every: float = 0.25) -> None:
+        import time
+
+        self._clock = time.monotonic
         try:
             self.enabled = stream.isatty()
         except (AttributeError, ValueError):
@@ -123,7 +128,7 @@ class _Progress:
         self.stream = stream
         self.after = after
         self.every = every
-        self.start = time.monotonic()
+        self.start = self._clock()
         self.pass_start = self.start
         self.last_draw = 0.0
         self.last_done = -1
@@ -133,7 +138,7 @@ class _Progress:
     def __call__(self, done: int, total: int) -> None:
         if not self.enabled:
             return
-        now = time.monotonic()
+        now = self._clock()
         if done < self.last_done:  # the run is repeated with a finer step
             self.npass += 1
             self.pass_start = now
@@ -179,15 +184,18 @@ def _time_step(scene: Any) -> tuple[float, float, int]:
     return dt, dt_crit, max(1, steps)
 
 
-def _materials_path(args: argparse.Namespace) -> Path:
+def _materials_path(args: argparse.Namespace) -> Any:
     from granular.core.materials import default_materials_path
 
     return args.materials if args.materials is not None else default_materials_path()
 
 
 def _execute(args: argparse.Namespace) -> int:
+    import inspect
+
     from granular.core.materials import load_materials
     from granular.io.atomic import check_output
+    from granular.io.safety import escape
     from granular.scene.load import read_scene_file
 
     raw = read_scene_file(args.scene)
@@ -223,6 +231,8 @@ def _execute(args: argparse.Namespace) -> int:
 
 
 def _say(kind: str, message: str) -> None:
+    from granular.io.safety import escape
+
     try:
         sys.stderr.write(f"granular: {kind}: {escape(message, 600)}\n")
         sys.stderr.flush()
@@ -234,6 +244,30 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status (see the module docstring)."""
     _install_signal_handlers()
     debug = "--debug" in (sys.argv[1:] if argv is None else argv)
+    try:
+        return _main(argv, debug)
+    except KeyboardInterrupt as exc:  # Interrupted, or Ctrl-C before the handlers
+        signum = exc.signum if isinstance(exc, Interrupted) else int(signal.SIGINT)
+        name = exc.signame if isinstance(exc, Interrupted) else "SIGINT"
+        _say("interrupted", f"{name}; nothing was written")
+        if debug:
+            raise
+        if argv is None:  # a program, not a call: skip numba's 0.3 s of interpreter teardown
+            import os
+
+            try:
+                sys.stdout.flush()
+            except (OSError, ValueError):
+                pass
+            os._exit(128 + signum)
+        return 128 + signum
+
+
+def _main(argv: list[str] | None, debug: bool) -> int:
+    import contextlib
+    import os
+    import warnings
+
     if not debug:  # numpy's overflow warnings would add lines to the one-line promise
         warnings.simplefilter("ignore")
     try:
@@ -247,14 +281,6 @@ def main(argv: list[str] | None = None) -> int:
             raise
         _say("error", f"{exc} (see granular --help)")
         return EXIT_INPUT
-    except Interrupted as exc:
-        _say("interrupted", f"{exc.signame}; nothing was written")
-        if debug:
-            raise
-        return 128 + exc.signum
-    except KeyboardInterrupt:  # arrived before the handlers were in place
-        _say("interrupted", "SIGINT; nothing was written")
-        return 128 + int(signal.SIGINT)
     except SceneError as exc:
         if debug:
             raise
