@@ -38,6 +38,7 @@ def check_scenes(chapter):
             build_scene(scene, MATERIALS)
         except SceneError as exc:
             raise WorkflowError(f"config {path}: {exc}") from None
+    __import__("granular.studies.checks", fromlist=["_"]).check_indices(chapter, config[chapter], WorkflowError)
 
 
 def materials_of(node):
