@@ -189,7 +189,7 @@ def check_output(path: str | Path, inputs: Iterable[tuple[str, str | Path]] = ()
                                f"{_NAME_MAX}")
     try:
         st = os.stat(target)
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):  # the folder check below says which
         st = None
     except OSError as exc:
         raise OutputError(say, f"cannot use this path ({exc.strerror})") from None
@@ -205,7 +205,7 @@ def check_output(path: str | Path, inputs: Iterable[tuple[str, str | Path]] = ()
         try:
             fst = os.stat(folder)
             break
-        except FileNotFoundError:
+        except (FileNotFoundError, NotADirectoryError):
             missing.append(folder.name)
             folder = folder.parent
         except OSError as exc:

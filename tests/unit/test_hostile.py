@@ -1,0 +1,571 @@
+"""Hostile input, output paths and signals against ``granular run`` / ``granular check``.
+
+Every case runs the real command line in a subprocess and asserts the README's
+promises: the exit status of its kind (2 input, 3 numerical refusal, 4 I/O, 130/143
+signals), exactly one line on stderr starting with ``granular:``, no traceback, control
+characters escaped, nothing written, an existing output byte-identical, no temporary
+file left, and bounded wall time and peak memory (``os.wait4`` rusage of the child).
+
+The cases are generated here (YAML bombs, binary files, wrong types, extreme numbers,
+bad output paths); the subprocesses run a few at a time in a module fixture, so the
+module takes well under a minute.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import stat
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[2]
+SRC = REPO / "src"
+
+GOOD = {
+    "name": "hostile",
+    "particles": [{"shape": "sphere", "material": "steel_t2", "diameter": 0.02, "count": 8}],
+    "striker": {"shape": "sphere", "material": "steel_t2", "diameter": 0.02, "velocity": 0.3},
+    "end": {"type": "wall"},
+    "duration": 2.0e-4,
+    "record": {"particles": [4], "contacts": [4], "series": ["velocity"]},
+}
+GOOD_TEXT = yaml.safe_dump(GOOD, sort_keys=False)
+PREVIOUS = b"previous results \x00\x01 must survive"
+
+# bounds of every case: a failure that comes before the numerical core (file and YAML
+# checks) must also stay clear of numba's import (about 150 MB)
+LIGHT_MB, HEAVY_MB = 120, 600
+LIGHT_S, HEAVY_S = 10.0, 40.0
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(SRC) + os.pathsep + env.get("PYTHONPATH", "")
+    env.pop("GRANULAR_MATERIALS", None)
+    return env
+
+
+@dataclass
+class Result:
+    rc: int
+    stdout: str
+    stderr: str
+    seconds: float
+    max_rss_mb: float
+
+
+def cli(*args: object, cwd: Path, timeout: float = 120.0) -> Result:
+    """Run ``python -m granular.cli ARGS`` and measure its wall time and peak memory."""
+    t0 = time.perf_counter()
+    p = subprocess.Popen([sys.executable, "-m", "granular.cli", *map(str, args)], cwd=cwd,
+                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         stdin=subprocess.DEVNULL)
+    timer = threading.Timer(timeout, p.kill)
+    timer.start()
+    try:
+        out, err = p.stdout.read(), p.stderr.read()
+        _, status, usage = os.wait4(p.pid, 0)
+    finally:
+        timer.cancel()
+    p.returncode = os.waitstatus_to_exitcode(status)
+    return Result(p.returncode, out.decode(errors="replace"), err.decode(errors="replace"),
+                  time.perf_counter() - t0, usage.ru_maxrss / 1024.0)
+
+
+def one_line(r: Result) -> str:
+    lines = r.stderr.splitlines()
+    assert len(lines) == 1, f"expected one line on stderr, got {r.stderr!r}"
+    line = lines[0]
+    assert line.startswith("granular: "), line
+    assert "Traceback" not in r.stderr
+    assert not any(ord(c) < 32 or 0x7f <= ord(c) < 0xa0 for c in line), repr(line)
+    assert "\u202e" not in line
+    return line
+
+
+# ----------------------------------------------------------------------------- cases
+def _bomb(levels: int, width: int = 9, key: str = "name") -> str:
+    lines = [f"l0: &l0 [{', '.join(['lol'] * width)}]"]
+    for k in range(1, levels):
+        lines.append(f"l{k}: &l{k} [{', '.join([f'*l{k - 1}'] * width)}]")
+    return "\n".join(lines) + f"\n{key}: *l{levels - 1}\n"
+
+
+def _with(text: str, line: str) -> str:
+    return text + line + "\n"
+
+
+def _mod(path: tuple, value: object) -> str:
+    """GOOD with one entry replaced (or added), as YAML text."""
+    import copy
+
+    sc = copy.deepcopy(GOOD)
+    node = sc
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+    return yaml.safe_dump(sc, sort_keys=False)
+
+
+P0 = ("particles", 0)
+
+
+def _replace(old: str, new: str) -> str:
+    assert old in GOOD_TEXT
+    return GOOD_TEXT.replace(old, new, 1)
+
+
+@dataclass
+class Case:
+    """A scene file (text or bytes) and the promised outcome."""
+
+    content: str | bytes | None
+    code: int
+    says: str  # a piece of the one-line message (the key or path named)
+    cmd: str = "run"
+    args: tuple = ()
+    heavy: bool = False  # the refusal needs the numerical core (time step, run)
+    name: str = "scene.yaml"
+
+
+BIG_INT = "9" * 5000
+CASES: dict[str, Case] = {
+    # resource bounds, before anything is interpreted
+    "billion laughs in name (706 bytes)": Case(_bomb(9), 2, "expands to more than"),
+    "alias bomb, 582 bytes": Case(_bomb(7, 8), 2, "expands to more than"),
+    "alias bomb in particles": Case(_bomb(8, key="particles"), 2, "expands"),
+    "recursive alias": Case(_with(GOOD_TEXT, "description: &a [*a]"), 2, "recursive"),
+    "nesting 5000 deep": Case("name: " + "[" * 5000 + "]" * 5000, 2, "nested more than"),
+    "nesting via flow mappings": Case("name: " + "{a: " * 200 + "1" + "}" * 200, 2, "nested"),
+    "file of 2 MB": Case(GOOD_TEXT + ("# padding\n" * 210_000), 2, "bytes; at most"),
+    "scalar of 20000 characters": Case(_with(GOOD_TEXT, "description: " + "x" * 20_000), 2,
+                                       "a text of 20000 characters"),
+    "name of 5000 characters": Case(_mod(("name",), "n" * 5000), 2,
+                                    "name: must be at most 200"),
+    "name is a list": Case(_mod(("name",), ["a", "b"]), 2, "name: must be text"),
+    "integer of 5000 digits": Case(_replace("count: 8", f"count: {BIG_INT}"), 2,
+                                   "integer of 5000 digits"),
+    "integer of 40 digits": Case(_replace("count: 8", "count: " + "1" * 40), 2, "digits"),
+    "hex integer of 60 digits": Case(_replace("count: 8", "count: 0x" + "f" * 60), 2, "digits"),
+    # not YAML text
+    "binary file": Case(bytes(range(256)) * 8, 2, "binary"),
+    "non-UTF-8 (latin-1)": Case(GOOD_TEXT.replace("hostile", "h\xe9t\xe9").encode("latin-1"),
+                                2, "not UTF-8"),
+    "UTF-16 with BOM": Case(GOOD_TEXT.encode("utf-16"), 2, "binary"),
+    "gzip magic": Case(b"\x1f\x8b\x08\x00" + b"\xff" * 100, 2, "binary"),
+    "Windows-1252 bytes": Case(b"name: \x93quoted\x94\n", 2, "not UTF-8 text (byte 0x93"),
+    "empty file": Case("", 2, "scene: must be a mapping"),
+    "top-level list": Case("- 1\n- 2\n", 2, "scene: must be a mapping"),
+    "two documents": Case(GOOD_TEXT + "---\n" + GOOD_TEXT, 2, "another document"),
+    "python object tag": Case(_with(GOOD_TEXT, "x: !!python/object/apply:os.system [ls]"),
+                              2, "constructor"),
+    "unclosed flow": Case("particles: [unclosed", 2, "not valid YAML"),
+    "terminal escape in a key": Case(_with(GOOD_TEXT, '"\\e]0;pwned\\a\\e[2J": 1'), 2,
+                                     "unknown key"),
+    "bidi override in name": Case(_mod(("name",), "ab\u202ecd"), 2, "name: must be one line"),
+    "newline in name": Case(_mod(("name",), "a\nb"), 2, "name: must be one line"),
+    # wrong types and silent acceptance
+    "gaps: 5": Case(_with(GOOD_TEXT, "gaps: 5"), 2, "gaps: must be a list"),
+    "gaps: true": Case(_with(GOOD_TEXT, "gaps: true"), 2, "gaps: must be a list"),
+    "gaps: 0": Case(_with(GOOD_TEXT, "gaps: 0"), 2, "gaps: must be a list"),
+    "gaps: a mapping": Case(_with(GOOD_TEXT, "gaps: {after: 2, size: 1e-4}"), 2, "gaps"),
+    "gap after the last particle": Case(_mod(("gaps",), [{"after": 8, "size": 1e-4}]), 2,
+                                        "gaps[0].after", heavy=True),
+    "particles: text": Case(_mod(("particles",), "x"), 2, "particles: must be a non-empty",
+                            heavy=True),
+    "material with integer keys": Case(_mod(P0 + ("material",), {1: 2, "E": 1e9}), 2,
+                                       "particles[0].material.1: unknown key", heavy=True),
+    "record interval 1e-15 s": Case(_mod(("record", "interval"), 1e-15), 2,
+                                    "record.interval", heavy=True),
+    "record interval 1e-15 s (check)": Case(_mod(("record", "interval"), 1e-15), 2,
+                                            "record.interval", cmd="check", heavy=True),
+    "duration .nan": Case(_mod(("duration",), float("nan")), 2, "duration", heavy=True),
+    "duration .inf": Case(_mod(("duration",), float("inf")), 2, "duration", heavy=True),
+    "velocity -0.0": Case(_mod(("striker", "velocity"), -0.0), 2, "striker.velocity",
+                          heavy=True),
+    "count 10**6 + 1": Case(_mod(P0 + ("count",), 10**6 + 1), 2, "particles[0].count",
+                            heavy=True),
+    "count as 1e400 text": Case(_mod(P0 + ("count",), "1e400"), 2, "particles[0].count",
+                                heavy=True),
+    "mass 1e29 kg": Case(_mod(P0 + ("mass",), 10**29), 2, "particles[0].mass", heavy=True),
+    "diameter 10**25 (int)": Case(_mod(P0 + ("diameter",), 10**25), 2,
+                                  "particles[0].diameter", heavy=True),
+    # numerical refusals
+    "velocity 1e300 (run)": Case(_mod(("striker", "velocity"), 1e300), 3, "time step",
+                                 heavy=True),
+    "velocity 1e300 (check)": Case(_mod(("striker", "velocity"), 1e300), 3, "time step",
+                                   cmd="check", heavy=True),
+    "precompression 1e300 (run)": Case(_mod(("precompression",), 1e300), 3, "time step",
+                                       heavy=True),
+    "precompression 1e300 (check)": Case(_mod(("precompression",), 1e300), 3, "time step",
+                                         cmd="check", heavy=True),
+    "velocity 1e150: too many steps": Case(_mod(("striker", "velocity"), 1e150), 3,
+                                           "max_steps", heavy=True),
+    # the scene path itself
+    "scene is a directory": Case(None, 2, "is a directory", args=(".",)),
+    "scene does not exist": Case(None, 2, "file not found", args=("missing.yaml",)),
+    "scene is /dev/zero": Case(None, 2, "not a regular file", args=("/dev/zero",)),
+    "scene is a FIFO": Case("fifo", 2, "not a regular file"),
+    # material tables
+    "materials: a list": Case(GOOD_TEXT, 2, "materials", args=("--materials", "m.yaml")),
+    "materials: binary": Case(GOOD_TEXT, 2, "binary", args=("--materials", "mbin.yaml")),
+    "materials: alias bomb": Case(GOOD_TEXT, 2, "expands", args=("--materials", "mbomb.yaml")),
+    "materials: missing": Case(GOOD_TEXT, 2, "not found", args=("--materials", "nope.yaml")),
+    "materials: bad entry": Case(GOOD_TEXT, 2, "materials.steel_t2.E",
+                                 args=("--materials", "mbad.yaml")),
+    # arguments
+    "no arguments": Case(None, 2, "arguments are required", cmd="run", args=("--",)),
+    "unknown option": Case(GOOD_TEXT, 2, "unrecognized arguments", args=("--frobnicate",)),
+}
+
+# output paths (the scene is GOOD)
+LONG = "x" * 300 + ".nc"
+OUTPUTS: dict[str, tuple[str, int, str]] = {
+    "output is the scene (.nc scene)": ("scene.nc", 2, "is the scene file itself"),
+    "output is a symlink to the scene": ("link.nc", 2, "is the scene file itself"),
+    "output is a hard link to the scene": ("hard.nc", 2, "is the scene file itself"),
+    "output is the materials file": ("mat.nc", 2, "is the materials file itself"),
+    "output under /proc": ("/proc/granular-out.nc", 4, "/proc"),
+    "output under a regular file": ("plain.txt/out.nc", 4, "is a file, not a folder"),
+    "output name too long": (LONG, 4, "at most 255"),
+    "output folder too long": ("d" * 300 + "/out.nc", 4, "too long"),
+    "output is a directory": ("adir.nc", 2, "is a directory"),
+    "output is a FIFO": ("fifo.nc", 2, "not a regular file"),
+    "output without .nc": ("out.txt", 2, "must end in .nc"),
+    "output in /sys": ("/sys/granular-out.nc", 4, "/sys"),
+    "output a symlink loop": ("loop.nc", 4, "symbolic link"),
+}
+
+
+def _prepare(tmp: Path, name: str, case: Case) -> list[str]:
+    """Lay out the case's folder; return the command-line arguments."""
+    tmp.mkdir(parents=True)
+    (tmp / "out.nc").write_bytes(PREVIOUS)
+    scene = tmp / case.name
+    if case.content == "fifo":
+        os.mkfifo(scene)
+    elif isinstance(case.content, bytes):
+        scene.write_bytes(case.content)
+    elif case.content is not None:
+        scene.write_text(case.content)
+    (tmp / "m.yaml").write_text("- steel_t2\n- {E: 1}\n")
+    (tmp / "mbin.yaml").write_bytes(b"\x00\x01\x02" * 100)
+    (tmp / "mbomb.yaml").write_text(_bomb(9, key="steel_t2"))
+    (tmp / "mbad.yaml").write_text("steel_t2: {E: -1, rho: 7800, nu: 0.3}\n")
+    if case.args and case.args[0] != "--materials":
+        if case.args == ("--",):
+            return [case.cmd]
+        if case.args[0].startswith("--"):
+            return [case.cmd, case.name, *case.args] + (["-o", "out.nc"] if case.cmd == "run"
+                                                         else [])
+        return [case.cmd, *case.args] + (["-o", "out.nc"] if case.cmd == "run" else [])
+    args = [case.cmd, case.name, *case.args]
+    if case.cmd == "run":
+        args += ["-o", "out.nc"]
+    return args
+
+
+def _prepare_output(tmp: Path, out: str) -> list[str]:
+    tmp.mkdir(parents=True)
+    (tmp / "out.nc").write_bytes(PREVIOUS)
+    (tmp / "scene.yaml").write_text(GOOD_TEXT)
+    (tmp / "scene.nc").write_text(GOOD_TEXT)
+    (tmp / "link.nc").symlink_to("scene.yaml")
+    os.link(tmp / "scene.yaml", tmp / "hard.nc")
+    (tmp / "plain.txt").write_text("a file")
+    (tmp / "adir.nc").mkdir()
+    os.mkfifo(tmp / "fifo.nc")
+    (tmp / "loop.nc").symlink_to("loop2.nc")
+    (tmp / "loop2.nc").symlink_to("loop.nc")
+    mats = REPO / "config" / "materials.yaml"
+    (tmp / "mat.nc").write_bytes(mats.read_bytes())
+    scene = "scene.nc" if out == "scene.nc" else "scene.yaml"
+    extra = ["--materials", "mat.nc"] if out == "mat.nc" else []
+    return ["run", scene, "-o", out, *extra]
+
+
+def _snapshot(folder: Path) -> dict[str, bytes | str]:
+    snap: dict[str, bytes | str] = {}
+    for p in sorted(folder.rglob("*")):
+        st = os.lstat(p)
+        if stat.S_ISREG(st.st_mode):
+            snap[str(p.relative_to(folder))] = p.read_bytes()
+        else:
+            snap[str(p.relative_to(folder))] = stat.filemode(st.st_mode)[0]
+    return snap
+
+
+@pytest.fixture(scope="module")
+def outcomes(tmp_path_factory) -> dict[str, tuple[Result, dict, dict, Path]]:
+    """Run every case (three at a time); keep the folder before and after."""
+    root = tmp_path_factory.mktemp("hostile")
+    jobs = {}
+    for i, (name, case) in enumerate(CASES.items()):
+        folder = root / f"c{i}"
+        jobs[name] = (folder, _prepare(folder, name, case))
+    for i, (name, (out, _, _)) in enumerate(OUTPUTS.items()):
+        folder = root / f"o{i}"
+        jobs[name] = (folder, _prepare_output(folder, out))
+
+    def go(item):
+        name, (folder, args) = item
+        before = _snapshot(folder)
+        r = cli(*args, cwd=folder, timeout=HEAVY_S * 2)
+        return name, (r, before, _snapshot(folder), folder)
+
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        return dict(pool.map(go, jobs.items()))
+
+
+def _promises(res: tuple[Result, dict, dict, Path], code: int, says: str, heavy: bool) -> str:
+    r, before, after, folder = res
+    assert r.rc == code, (r.rc, r.stderr)
+    line = one_line(r)
+    assert says in line, line
+    assert r.stdout == ""
+    # nothing written, nothing left: the folder is as it was, byte for byte
+    assert after == before
+    assert not list(folder.rglob("*.tmp")) and not list(folder.rglob("*granular-tmp"))
+    assert r.seconds < (HEAVY_S if heavy else LIGHT_S), r.seconds
+    assert r.max_rss_mb < (HEAVY_MB if heavy else LIGHT_MB), r.max_rss_mb
+    return line
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_hostile_scene(outcomes, name):
+    case = CASES[name]
+    _promises(outcomes[name], case.code, case.says, case.heavy)
+
+
+@pytest.mark.parametrize("name", list(OUTPUTS))
+def test_hostile_output_path(outcomes, name):
+    out, code, says = OUTPUTS[name]
+    _promises(outcomes[name], code, says, heavy=False)
+
+
+def test_control_characters_are_escaped(outcomes):
+    line = _promises(outcomes["terminal escape in a key"], 2, "unknown key", False)
+    assert "\\x1b]0;pwned\\x07" in line
+    line = _promises(outcomes["bidi override in name"], 2, "name", False)
+    assert "\\u202e" in line
+
+
+def test_bombs_fail_fast_and_small(outcomes):
+    for name in ("billion laughs in name (706 bytes)", "alias bomb, 582 bytes",
+                 "nesting 5000 deep"):
+        r = outcomes[name][0]
+        assert r.seconds < 3.0 and r.max_rss_mb < 60.0, (name, r.seconds, r.max_rss_mb)
+    assert len(CASES["billion laughs in name (706 bytes)"].content) < 1000
+
+
+# ----------------------------------------------------------------------------- good paths
+def test_help_and_version(tmp_path):
+    r = cli("--help", cwd=tmp_path)
+    assert r.rc == 0 and "``" not in r.stdout and "run" in r.stdout and "check" in r.stdout
+    r = cli("run", "--help", cwd=tmp_path)
+    assert r.rc == 0 and "``" not in r.stdout and "--debug" in r.stdout
+    r = cli("--version", cwd=tmp_path)
+    from granular import __version__
+
+    assert r.rc == 0 and r.stdout.strip() == f"granular-chains {__version__}"
+
+
+def test_debug_shows_the_traceback(tmp_path):
+    (tmp_path / "s.yaml").write_text(_with(GOOD_TEXT, "gaps: 5"))
+    r = cli("check", "s.yaml", "--debug", cwd=tmp_path)
+    assert r.rc != 0 and "Traceback" in r.stderr and "SceneError" in r.stderr
+
+
+def test_symlinked_output_is_written_through_and_modes_kept(tmp_path):
+    (tmp_path / "s.yaml").write_text(GOOD_TEXT)
+    real = tmp_path / "data" / "real.nc"
+    real.parent.mkdir()
+    real.write_bytes(PREVIOUS)
+    os.chmod(real, 0o640)
+    (tmp_path / "link.nc").symlink_to(real)
+    r = cli("run", "s.yaml", "-o", "link.nc", cwd=tmp_path)
+    assert r.rc == 0, r.stderr
+    assert (tmp_path / "link.nc").is_symlink()  # the link stays, as with cp
+    assert real.read_bytes()[:4] == b"\x89HDF"
+    assert stat.S_IMODE(real.stat().st_mode) == 0o640
+    # a new file: 0666 less the umask (not mkstemp's 0600)
+    r = cli("run", "s.yaml", "-o", "new.nc", cwd=tmp_path)
+    assert r.rc == 0, r.stderr
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE((tmp_path / "new.nc").stat().st_mode) == 0o666 & ~umask
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["data", "link.nc", "new.nc",
+                                                          "s.yaml"]
+
+
+def test_stale_temp_files_are_removed_live_ones_kept(tmp_path):
+    from granular.io.atomic import remove_stale_temps
+
+    (tmp_path / "s.yaml").write_text(GOOD_TEXT)
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    stale = tmp_path / f".out.nc.{dead.pid}.0badf00d.granular-tmp"
+    live = tmp_path / f".out.nc.{os.getpid()}.0badf00d.granular-tmp"
+    other = tmp_path / f".other.nc.{dead.pid}.0badf00d.granular-tmp"
+    legacy = tmp_path / "out.nc.ab12cd34.tmp"
+    for p in (stale, live, other, legacy):
+        p.write_bytes(b"partial")
+    old = time.time() - 3600
+    os.utime(legacy, (old, old))
+    assert set(remove_stale_temps(tmp_path / "out.nc")) == {stale, legacy}
+    assert live.exists() and other.exists()
+    r = cli("run", "s.yaml", "-o", "out.nc", cwd=tmp_path)
+    assert r.rc == 0, r.stderr
+    assert live.exists() and other.exists()  # a live writer's file is not touched
+
+
+# ----------------------------------------------------------------------------- signals
+LONG_SCENE = {**GOOD, "particles": [{**GOOD["particles"][0], "count": 2000}],
+              "duration": 0.1, "record": {"particles": [4], "contacts": [4],
+                                          "series": ["velocity"], "interval": 1.0e-5}}
+BIG_WRITE_SCENE = {**GOOD, "particles": [{**GOOD["particles"][0], "count": 200}],
+                   "duration": 2.0e-3,
+                   "record": {"series": ["velocity", "contact_force", "displacement"]}}
+
+
+def _spawn_on_tty(args: list[str], cwd: Path) -> tuple[subprocess.Popen, int]:
+    """The CLI with stderr on a pseudo-terminal (so it draws its progress line)."""
+    import pty
+
+    master, slave = pty.openpty()
+    p = subprocess.Popen([sys.executable, "-m", "granular.cli", *args], cwd=cwd, env=_env(),
+                         stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave)
+    os.close(slave)
+    return p, master
+
+
+def _read_until(master: int, needle: bytes, timeout: float) -> bytes:
+    import select
+
+    buf = b""
+    end = time.monotonic() + timeout
+    while needle not in buf and time.monotonic() < end:
+        r, _, _ = select.select([master], [], [], 0.05)
+        if r:
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:
+                break
+            if not chunk:
+                break
+            buf += chunk
+    return buf
+
+
+def _drain(master: int) -> bytes:
+    import select
+
+    buf = b""
+    while True:
+        r, _, _ = select.select([master], [], [], 0.2)
+        if not r:
+            return buf
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:
+            return buf
+        if not chunk:
+            return buf
+        buf += chunk
+
+
+@pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_signal_during_the_kernel_stops_within_a_second(tmp_path, sig, code):
+    (tmp_path / "long.yaml").write_text(yaml.safe_dump(LONG_SCENE))
+    (tmp_path / "out.nc").write_bytes(PREVIOUS)
+    p, master = _spawn_on_tty(["run", "long.yaml", "-o", "out.nc"], tmp_path)
+    try:
+        # the progress line appears once the kernel has run for 2 s: we are inside it
+        seen = _read_until(master, b" steps (", timeout=60)
+        assert b" steps (" in seen and b"ETA" in seen, seen
+        t0 = time.perf_counter()
+        p.send_signal(sig)
+        p.wait(timeout=30)
+        latency = time.perf_counter() - t0
+        rest = _drain(master).decode(errors="replace")
+    finally:
+        p.kill()
+        os.close(master)
+    assert p.returncode == code
+    assert latency < 1.0, latency
+    # the progress line is erased ("\r" + erase-line) before the one-line message
+    msg = [ln for ln in rest.replace("\x1b[K", "").replace("\r", "\n").splitlines()
+           if ln.strip()]
+    assert msg and msg[-1].startswith("granular: interrupted: " + sig.name), rest
+    assert "Traceback" not in rest
+    assert (tmp_path / "out.nc").read_bytes() == PREVIOUS
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["long.yaml", "out.nc"]
+
+
+def _wait_for_temp(folder: Path, proc: subprocess.Popen, size: int, timeout: float) -> Path:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end and proc.poll() is None:
+        for t in folder.glob(".out.nc.*.granular-tmp"):
+            try:
+                if t.stat().st_size > size:
+                    return t
+            except FileNotFoundError:
+                pass
+        time.sleep(0.002)
+    raise AssertionError("the write did not start")
+
+
+@pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_signal_during_a_large_write_stops_within_a_second(tmp_path, sig, code):
+    (tmp_path / "big.yaml").write_text(yaml.safe_dump(BIG_WRITE_SCENE))
+    (tmp_path / "out.nc").write_bytes(PREVIOUS)
+    p = subprocess.Popen([sys.executable, "-m", "granular.cli", "run", "big.yaml", "-o",
+                          "out.nc"], cwd=tmp_path, env=_env(), stdin=subprocess.DEVNULL,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        _wait_for_temp(tmp_path, p, 1 << 20, timeout=60)
+        t0 = time.perf_counter()
+        p.send_signal(sig)
+        out, err = p.communicate(timeout=30)
+        latency = time.perf_counter() - t0
+    finally:
+        p.kill()
+    assert p.returncode == code, err
+    assert latency < 1.0, latency
+    lines = err.decode().splitlines()
+    assert lines == [f"granular: interrupted: {sig.name}; nothing was written"]
+    assert (tmp_path / "out.nc").read_bytes() == PREVIOUS
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["big.yaml", "out.nc"]
+
+
+def test_sigkill_during_a_write_leaves_only_a_hidden_temp_that_the_next_run_removes(tmp_path):
+    (tmp_path / "big.yaml").write_text(yaml.safe_dump(BIG_WRITE_SCENE))
+    (tmp_path / "out.nc").write_bytes(PREVIOUS)
+    p = subprocess.Popen([sys.executable, "-m", "granular.cli", "run", "big.yaml", "-o",
+                          "out.nc"], cwd=tmp_path, env=_env(), stdin=subprocess.DEVNULL,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        tmp = _wait_for_temp(tmp_path, p, 1 << 20, timeout=60)
+        p.kill()
+        p.wait(timeout=30)
+    finally:
+        p.kill()
+    time.sleep(0.2)  # the writer child dies with its parent
+    left = [x.name for x in tmp_path.iterdir() if x.name not in ("big.yaml", "out.nc")]
+    assert left in ([], [tmp.name])
+    for name in left:  # never mistaken for output: hidden, not *.nc
+        assert name.startswith(".") and not name.endswith(".nc")
+    assert (tmp_path / "out.nc").read_bytes() == PREVIOUS
+    (tmp_path / "small.yaml").write_text(GOOD_TEXT)
+    r = cli("run", "small.yaml", "-o", "out.nc", cwd=tmp_path)
+    assert r.rc == 0, r.stderr
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["big.yaml", "out.nc", "small.yaml"]
