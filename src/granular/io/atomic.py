@@ -361,5 +361,7 @@ def write_atomic(write: Callable[[str], None], path: str | Path,
 
 
 def _unlink(p: Path) -> None:
-    with contextlib.suppress(FileNotFoundError):
+    # OSError, not only FileNotFoundError: a read-only filesystem answers EROFS even for
+    # a file that was never created
+    with contextlib.suppress(OSError):
         os.unlink(p)

@@ -204,27 +204,30 @@ def _line(mark: Any) -> str:
 def _measure(text: str, key: str, limits: Limits) -> None:
     """Walk the event stream once (no recursion) and refuse what exceeds ``limits``.
 
-    The expanded size of every anchored node is remembered, so an alias counts its
-    whole subtree; aliases to a node still open (recursive documents) are refused.
+    The expanded size and height of every anchored node are remembered, so an alias
+    counts its whole subtree, nodes and depth; aliases to a node still open (recursive
+    documents) are refused. Depth counts nested mappings and sequences (a flat mapping
+    of scalars is 1 deep).
     """
-    sizes: dict[str, tuple[int, int]] = {}  # anchor -> (expanded nodes, depth below)
-    stack: list[list] = []  # open collections: [anchor, nodes so far, deepest child]
+    anchored: dict[str, tuple[int, int]] = {}  # anchor -> (expanded nodes, height)
+    stack: list[list] = []  # open collections: [anchor, nodes, tallest child height]
     total = 0
     open_anchors: set[str] = set()
 
-    def add(nodes: int, depth_below: int, mark: Any) -> None:
+    def add(nodes: int, height: int, mark: Any) -> None:
+        """Count a node (with ``nodes`` expanded, ``height`` collection levels)."""
         nonlocal total
         total += nodes
         if total > limits.max_nodes:
             raise SceneError(key, f"{_line(mark)}: the document expands to more than "
                                   f"{limits.max_nodes} YAML nodes (nested aliases?); "
                                   f"at most {limits.max_nodes}")
-        if len(stack) + depth_below > limits.max_depth:
+        if len(stack) + height > limits.max_depth:
             raise SceneError(key, f"{_line(mark)}: nested more than {limits.max_depth} "
                                   f"levels deep; at most {limits.max_depth}")
         if stack:
             stack[-1][1] += nodes
-            stack[-1][2] = max(stack[-1][2], depth_below + 1)
+            stack[-1][2] = max(stack[-1][2], height)
 
     loader = yaml.SafeLoader(text)
     try:
@@ -236,30 +239,29 @@ def _measure(text: str, key: str, limits: Limits) -> None:
                                           f"characters; at most {limits.max_scalar}")
                 add(1, 0, ev.start_mark)
                 if ev.anchor:
-                    sizes[ev.anchor] = (1, 0)
+                    anchored[ev.anchor] = (1, 0)
             elif isinstance(ev, yaml.CollectionStartEvent):
-                add(1, 0, ev.start_mark)
+                add(1, 1, ev.start_mark)  # the parent learns its full height at the end
                 if ev.anchor:
                     open_anchors.add(ev.anchor)
                 stack.append([ev.anchor, 1, 0])
             elif isinstance(ev, yaml.CollectionEndEvent):
-                anchor, nodes, below = stack.pop()
+                anchor, nodes, child = stack.pop()
                 if stack:
-                    stack[-1][1] += nodes - 1  # the start event was counted already
-                    stack[-1][2] = max(stack[-1][2], below + 1)
+                    stack[-1][1] += nodes - 1  # its start was counted already
+                    stack[-1][2] = max(stack[-1][2], child + 1)
                 if anchor:
                     open_anchors.discard(anchor)
-                    sizes[anchor] = (nodes, below)
+                    anchored[anchor] = (nodes, child + 1)
             elif isinstance(ev, yaml.AliasEvent):
+                name = escape(str(ev.anchor), 40)
                 if ev.anchor in open_anchors:
-                    raise SceneError(key, f"{_line(ev.start_mark)}: alias *{escape(ev.anchor, 40)}"
-                                          " refers to a node that contains it (a recursive "
-                                          "document); not allowed")
-                if ev.anchor not in sizes:
-                    raise SceneError(key, f"{_line(ev.start_mark)}: undefined alias "
-                                          f"*{escape(ev.anchor, 40)}")
-                nodes, below = sizes[ev.anchor]
-                add(nodes, below, ev.start_mark)
+                    raise SceneError(key, f"{_line(ev.start_mark)}: alias *{name} refers to a "
+                                          "node that contains it (a recursive document); "
+                                          "not allowed")
+                if ev.anchor not in anchored:
+                    raise SceneError(key, f"{_line(ev.start_mark)}: undefined alias *{name}")
+                add(*anchored[ev.anchor], ev.start_mark)
     finally:
         loader.dispose()
 

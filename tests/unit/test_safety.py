@@ -1,0 +1,313 @@
+"""Bounded input reading, atomic interruptible writes, the progress line and the
+config index checks, tested in-process (the CLI end to end is in test_hostile.py)."""
+
+from __future__ import annotations
+
+import copy
+import io
+import os
+import signal
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from granular.core.errors import OutputError, SceneError
+from granular.io.atomic import TEMP_SUFFIX, check_output, write_atomic
+from granular.io.safety import Limits, escape, load_yaml, read_text, show
+from granular.studies.checks import check_indices
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+# ----------------------------------------------------------------------------- YAML bounds
+def test_bounded_loader_reads_the_repository_files_like_safe_load():
+    files = [REPO / "examples" / "steel_chain.yaml", *sorted((REPO / "config").glob("*.yaml"))]
+    assert len(files) >= 5
+    for f in files:
+        text = f.read_text()
+        assert load_yaml(text, str(f), Limits(max_bytes=1 << 24)) == yaml.safe_load(text), f
+
+
+def test_anchors_within_the_bounds_are_allowed():
+    text = ("m: &steel {E: 2.0e+11, rho: 7800, nu: 0.3}\n"
+            "a: *steel\nb: [*steel, *steel]\n")
+    assert load_yaml(text, "s") == yaml.safe_load(text)
+
+
+def _flat(n: int) -> str:
+    return "[" + ", ".join(["1"] * (n - 1)) + "]"  # n nodes: the list and n - 1 scalars
+
+
+def test_node_bound_is_exact_and_counts_alias_expansion():
+    lim = Limits(max_nodes=50)
+    assert len(load_yaml(_flat(50), "s", lim)) == 49
+    with pytest.raises(SceneError, match="more than 50 YAML nodes"):
+        load_yaml(_flat(51), "s", lim)
+    # 1 mapping + key/value pairs; each alias use counts its 11-node list again
+    doc = "a: &x " + _flat(11) + "\n" + "".join(f"k{i}: *x\n" for i in range(3))
+    # mapping 1 + 4 keys + 11 + 3 x 11 = 49 nodes
+    assert load_yaml(doc, "s", Limits(max_nodes=49))["k2"] == [1] * 10
+    with pytest.raises(SceneError, match="nested aliases"):
+        load_yaml(doc, "s", Limits(max_nodes=48))
+
+
+def test_depth_bound_is_exact_and_counts_through_aliases():
+    lim = Limits(max_depth=5)
+    assert load_yaml("[" * 5 + "]" * 5, "s", lim) == [[[[[]]]]]
+    with pytest.raises(SceneError, match="nested more than 5"):
+        load_yaml("[" * 6 + "]" * 6, "s", lim)
+    deep = "a: &x [[[[1]]]]\nb: [[*x]]\n"  # b nests the 4-deep list 2 levels further
+    with pytest.raises(SceneError, match="nested more than 5"):
+        load_yaml(deep, "s", lim)
+
+
+def test_scalar_and_integer_bounds_name_the_line():
+    with pytest.raises(SceneError, match=r"line 2, .*a text of 11 characters; at most 10"):
+        load_yaml("a: 1\nb: xxxxxxxxxxx\n", "s", Limits(max_scalar=10))
+    with pytest.raises(SceneError, match="integer of 31 digits; at most 30"):
+        load_yaml("n: " + "1" * 31, "s")
+    assert load_yaml("n: " + "1" * 30, "s")["n"] == int("1" * 30)
+    assert load_yaml("n: -1_000", "s")["n"] == -1000
+
+
+def test_read_text_refuses_size_binary_and_encoding(tmp_path):
+    p = tmp_path / "s.yaml"
+    p.write_bytes(b"a: 1\n" * 10)
+    assert read_text(p, "scene", Limits(max_bytes=50)) == "a: 1\n" * 10
+    with pytest.raises(SceneError, match="51 bytes; at most 50"):
+        p.write_bytes(b"a: 1\n" * 10 + b"\n")
+        read_text(p, "scene", Limits(max_bytes=50))
+    p.write_bytes(b"a: \xe9\n")
+    with pytest.raises(SceneError, match=r"not UTF-8 text \(byte 0xe9 at offset 3\)"):
+        read_text(p, "scene")
+    p.write_bytes(b"a: 1\x00")
+    with pytest.raises(SceneError, match="binary"):
+        read_text(p, "scene")
+
+
+def test_escape_and_show_make_one_printable_line():
+    assert escape("a\x1b[2Jb\nc\u202ed\x00") == "a\\x1b[2Jb\\x0ac\\u202ed\\x00"
+    assert escape("é ü 漢字") == "é ü 漢字"  # printable text stays as it is
+    assert len(escape("x" * 10_000, 50)) <= 53
+    assert show(10**5000).startswith("<an integer of")
+    assert show(2.5) == "2.5" and show("ab") == "'ab'"
+    lst: list = []
+    lst.append(lst)
+    assert show(lst) == "[[...]]"
+
+
+# ----------------------------------------------------------------------------- writes
+def _previous(tmp_path: Path) -> Path:
+    p = tmp_path / "out.nc"
+    p.write_bytes(b"previous")
+    return p
+
+
+def _leftovers(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.iterdir() if p.name.endswith(TEMP_SUFFIX))
+
+
+def test_interrupt_during_an_isolated_write_kills_the_writer_at_once(tmp_path):
+    target = _previous(tmp_path)
+
+    def slow_writer(tmp: str) -> None:
+        with open(tmp, "wb") as fh:
+            for _ in range(600):  # 60 s unless killed
+                fh.write(b"x" * 100_000)
+                fh.flush()
+                time.sleep(0.1)
+
+    def interrupt(_signum, _frame):
+        raise KeyboardInterrupt
+
+    old = signal.signal(signal.SIGALRM, interrupt)
+    signal.setitimer(signal.ITIMER_REAL, 0.5)
+    t0 = time.perf_counter()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            write_atomic(slow_writer, target, isolate=True)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+    assert time.perf_counter() - t0 < 1.5
+    assert target.read_bytes() == b"previous"
+    assert _leftovers(tmp_path) == []
+
+
+@pytest.mark.parametrize("isolate", [True, False])
+def test_writer_errors_leave_the_target_and_no_temp(tmp_path, isolate):
+    target = _previous(tmp_path)
+
+    def full_disk(tmp: str) -> None:
+        Path(tmp).write_bytes(b"half")
+        raise OSError(28, "No space left on device")
+
+    with pytest.raises(OutputError, match="No space left on device"):
+        write_atomic(full_disk, target, isolate=isolate)
+
+    def buggy(tmp: str) -> None:
+        Path(tmp).write_bytes(b"half")
+        raise TypeError("an attribute netCDF cannot store")
+
+    with pytest.raises((TypeError, RuntimeError), match="netCDF cannot store"):
+        write_atomic(buggy, target, isolate=isolate)
+    assert target.read_bytes() == b"previous"
+    assert _leftovers(tmp_path) == []
+
+
+def test_isolated_and_in_process_writes_give_the_same_file(tmp_path):
+    def writer(tmp: str) -> None:
+        Path(tmp).write_bytes(b"payload")
+
+    a = write_atomic(writer, tmp_path / "a.nc", isolate=True)
+    b = write_atomic(writer, tmp_path / "b.nc", isolate=False)
+    assert a.read_bytes() == b.read_bytes() == b"payload"
+
+
+def test_check_output_creates_nothing(tmp_path):
+    (tmp_path / "s.yaml").write_text("x")
+    before = sorted(tmp_path.iterdir())
+    assert check_output(tmp_path / "new" / "deeper" / "o.nc") == tmp_path / "new" / "deeper" \
+        / "o.nc"
+    assert check_output(tmp_path / "o.nc", [("scene", tmp_path / "s.yaml")]) == \
+        tmp_path / "o.nc"
+    assert sorted(tmp_path.iterdir()) == before
+    with pytest.raises(SceneError, match="scene file itself"):
+        os.symlink(tmp_path / "s.yaml", tmp_path / "l.nc")
+        check_output(tmp_path / "l.nc", [("scene", tmp_path / "s.yaml")])
+
+
+def test_read_only_folder_is_an_io_error(tmp_path):
+    import subprocess
+
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    mounted = False
+    if os.geteuid() == 0:  # root writes through permission bits: use a read-only mount
+        r = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=1m", "tmpfs", str(ro)],
+                           capture_output=True)
+        if r.returncode != 0:
+            pytest.skip("running as root without permission to mount a read-only folder")
+        mounted = True
+    else:
+        ro.chmod(0o555)
+    try:
+        with pytest.raises(OutputError, match=r"cannot create a file in .*(Read-only|denied)"):
+            check_output(ro / "o.nc")
+        with pytest.raises(OutputError):
+            write_atomic(lambda tmp: Path(tmp).write_bytes(b"x"), ro / "o.nc")
+    finally:
+        if mounted:
+            subprocess.run(["umount", str(ro)], check=True)
+        else:
+            ro.chmod(0o755)
+
+
+# ----------------------------------------------------------------------------- progress
+class _Tty(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+class _Clock:
+    def __init__(self) -> None:
+        self.t = 100.0
+
+    def __call__(self) -> float:
+        return self.t
+
+
+def _progress(stream):
+    from granular.cli import _Progress
+
+    p = _Progress(stream)
+    clock = _Clock()
+    p._clock = clock
+    p.start = p.pass_start = clock.t
+    return p, clock
+
+
+def test_progress_line_only_on_a_terminal_after_two_seconds():
+    tty = _Tty()
+    p, clock = _progress(tty)
+    clock.t += 1.0
+    p(100, 1000)
+    assert tty.getvalue() == ""  # a short run stays silent
+    clock.t += 3.0
+    p(500, 1000)
+    line = tty.getvalue()
+    assert line.startswith("\rgranular: 500/1000 steps (50 %), ETA 4 s")
+    clock.t += 0.1
+    p(510, 1000)
+    assert tty.getvalue() == line  # redrawn at most every 0.25 s
+    p.close()
+    assert tty.getvalue().endswith("\r\x1b[K")
+    pipe = io.StringIO()
+    q, clock = _progress(pipe)
+    clock.t += 10.0
+    q(500, 1000)
+    q.close()
+    assert pipe.getvalue() == ""
+
+
+def test_progress_says_when_a_run_is_repeated():
+    tty = _Tty()
+    p, clock = _progress(tty)
+    clock.t += 3.0
+    p(900, 1000)
+    clock.t += 1.0
+    p(100, 2000)  # refinement: a second pass with a finer step
+    clock.t += 1.0
+    p(1100, 2000)
+    assert "pass 2, finer step" in tty.getvalue()
+
+
+# ----------------------------------------------------------------------------- config
+def _config(chapter: str) -> dict:
+    return yaml.safe_load((REPO / "config" / f"{chapter}.yaml").read_text())[chapter]
+
+
+@pytest.mark.parametrize("chapter", ["ch1", "ch2", "ch3"])
+def test_repository_configs_pass_the_index_checks(chapter):
+    check_indices(chapter, _config(chapter))
+
+
+BAD_INDICES = [
+    ("ch1", ("solitary", "probes"), [10, 20, 30, 4000], "ch1.solitary.probes[3]", "[1, 50]"),
+    ("ch1", ("solitary", "probes"), [10], "ch1.solitary.probes", "at least two"),
+    ("ch1", ("speed_sweep", "probes"), [60, 120], "ch1.speed_sweep.probes[1]", "[1, 119]"),
+    ("ch1", ("speed_sweep", "probes"), [100, 60], "ch1.speed_sweep.probes", "increasing"),
+    ("ch1", ("shock", "probe"), 100, "ch1.shock.probe", "[0, 99]"),
+    ("ch1", ("shock", "probe_upstream"), 60, "ch1.shock.probe_upstream", "below"),
+    ("ch2", ("chain", "probes"), [50, 101], "ch2.chain.probes[1]", "[1, 100]"),
+    ("ch2", ("references", "speed_pairs"), [[1, 4], [80, 200]],
+     "ch2.references.speed_pairs[1][1]", "[1, 100]"),
+    ("ch2", ("validation", "sensors"), [1, 4, 15], "ch2.validation.sensors[2]", "[1, 14]"),
+    ("ch2", ("maps", "region"), [10, 100], "ch2.maps.region[1]", "[1, 99]"),
+    ("ch3", ("sensor", "sensors"), [5, 20], "ch3.sensor.sensors[1]", "[1, 19]"),
+    ("ch3", ("groups", "wave_probes"), [3, 11], "ch3.groups.wave_probes[1]", "[1, 10]"),
+    ("ch3", ("decay", "contacts"), [5, 21], "ch3.decay.contacts[1]", "[1, 20]"),
+    ("ch3", ("decay", "gap", "after"), 20, "ch3.decay.gap.after", "[1, 19]"),
+    ("ch3", ("decay", "contacts"), [5, True], "ch3.decay.contacts[1]", "integer"),
+]
+
+
+@pytest.mark.parametrize("chapter, path, value, key, allowed", BAD_INDICES)
+def test_out_of_range_indices_are_named(chapter, path, value, key, allowed):
+    cfg = copy.deepcopy(_config(chapter))
+    node = cfg
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+    with pytest.raises(SceneError) as exc:
+        check_indices(chapter, cfg)
+    assert exc.value.key == key and allowed in exc.value.message
+
+    class WorkflowError(Exception):
+        pass
+
+    with pytest.raises(WorkflowError) as wexc:
+        check_indices(chapter, cfg, WorkflowError)
+    assert str(wexc.value).startswith(f"config {key}: ")
