@@ -524,13 +524,18 @@ def _wait_for_temp(folder: Path, proc: subprocess.Popen, size: int, timeout: flo
     raise AssertionError("the write did not start")
 
 
+def _start_big_write(folder: Path, pipe: int) -> subprocess.Popen:
+    """``granular run`` of a scene whose dataset takes a while to write."""
+    (folder / "big.yaml").write_text(yaml.safe_dump(BIG_WRITE_SCENE))
+    (folder / "out.nc").write_bytes(PREVIOUS)
+    return subprocess.Popen([sys.executable, "-m", "granular.cli", "run", "big.yaml", "-o",
+                             "out.nc"], cwd=folder, env=_env(), stdin=subprocess.DEVNULL,
+                            stdout=pipe, stderr=pipe)
+
+
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_signal_during_a_large_write_stops_within_a_second(tmp_path, sig, code):
-    (tmp_path / "big.yaml").write_text(yaml.safe_dump(BIG_WRITE_SCENE))
-    (tmp_path / "out.nc").write_bytes(PREVIOUS)
-    p = subprocess.Popen([sys.executable, "-m", "granular.cli", "run", "big.yaml", "-o",
-                          "out.nc"], cwd=tmp_path, env=_env(), stdin=subprocess.DEVNULL,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p = _start_big_write(tmp_path, subprocess.PIPE)
     try:
         _wait_for_temp(tmp_path, p, 1 << 20, timeout=60)
         t0 = time.perf_counter()
@@ -548,11 +553,7 @@ def test_signal_during_a_large_write_stops_within_a_second(tmp_path, sig, code):
 
 
 def test_sigkill_during_a_write_leaves_only_a_hidden_temp_that_the_next_run_removes(tmp_path):
-    (tmp_path / "big.yaml").write_text(yaml.safe_dump(BIG_WRITE_SCENE))
-    (tmp_path / "out.nc").write_bytes(PREVIOUS)
-    p = subprocess.Popen([sys.executable, "-m", "granular.cli", "run", "big.yaml", "-o",
-                          "out.nc"], cwd=tmp_path, env=_env(), stdin=subprocess.DEVNULL,
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    p = _start_big_write(tmp_path, subprocess.DEVNULL)
     try:
         tmp = _wait_for_temp(tmp_path, p, 1 << 20, timeout=60)
         p.kill()

@@ -30,6 +30,16 @@ def _n_particles(scene: Any) -> int | None:
         return None
 
 
+def _study(cfg: dict, study: str, key: str) -> tuple[dict, dict, int | None]:
+    """A study block, its ``base`` scene and the scene's particle count (None when the
+    block has no ``key`` or the count cannot be told)."""
+    block = cfg.get(study)
+    if not isinstance(block, dict) or key not in block:
+        return {}, {}, None
+    base = block.get("base", {})
+    return block, base, _n_particles(base)
+
+
 def _n_contacts(scene: Any, n: int) -> int:
     end = scene.get("end") if isinstance(scene, dict) else None
     wall = isinstance(end, dict) and end.get("type") == "wall"
@@ -88,30 +98,24 @@ def check_ch1(cfg: dict) -> None:
                     if p not in recorded:
                         raise SceneError(f"solitary.probes[{k}]", f"particle {p} is not in "
                                          f"scene.record.particles {show(recorded)}")
-    sw = cfg.get("speed_sweep")
-    if isinstance(sw, dict) and "probes" in sw:
-        base = sw.get("base", {})
-        n = _n_particles(base)
-        if n is not None:
-            probes = _ints(sw["probes"], "speed_sweep.probes", 2)
-            _increasing(probes, "speed_sweep.probes")
-            # particle j's contact (j, j+1) is recorded too
-            _within(probes, "speed_sweep.probes", 1, _n_contacts(base, n) - 1,
-                    f"particles of the {n}-particle chain whose right contact exists")
-    sh = cfg.get("shock")
-    if isinstance(sh, dict) and "probe" in sh:
-        base = sh.get("base", {})
-        n = _n_particles(base)
-        if n is not None:
-            last = _n_contacts(base, n) - 1
-            up = _int(sh.get("probe_upstream", 0), "shock.probe_upstream")
-            probe = _int(sh["probe"], "shock.probe")
-            what = f"contacts of the {n}-particle chain"
-            _within([up], "shock.probe_upstream", 0, last, what, False)
-            _within([probe], "shock.probe", 0, last, what, False)
-            if not up < probe:
-                raise SceneError("shock.probe_upstream", f"must be below shock.probe ({probe}),"
-                                                         f" got {up}")
+    sw, base, n = _study(cfg, "speed_sweep", "probes")
+    if n is not None:
+        probes = _ints(sw["probes"], "speed_sweep.probes", 2)
+        _increasing(probes, "speed_sweep.probes")
+        # particle j's contact (j, j+1) is recorded too
+        _within(probes, "speed_sweep.probes", 1, _n_contacts(base, n) - 1,
+                f"particles of the {n}-particle chain whose right contact exists")
+    sh, base, n = _study(cfg, "shock", "probe")
+    if n is not None:
+        last = _n_contacts(base, n) - 1
+        up = _int(sh.get("probe_upstream", 0), "shock.probe_upstream")
+        probe = _int(sh["probe"], "shock.probe")
+        what = f"contacts of the {n}-particle chain"
+        _within([up], "shock.probe_upstream", 0, last, what, False)
+        _within([probe], "shock.probe", 0, last, what, False)
+        if not up < probe:
+            raise SceneError("shock.probe_upstream", f"must be below shock.probe ({probe}),"
+                                                     f" got {up}")
 
 
 _CH2_PROBED = ("references", "maps", "core_shell_sweep", "sandwich_sweep",
