@@ -200,10 +200,9 @@ def _execute(args: argparse.Namespace) -> int:
 
     raw = read_scene_file(args.scene)
     mats = load_materials(args.materials) if args.materials is not None else None
-    target = None
-    if args.cmd == "run":
-        target = check_output(args.output, inputs=[("scene", args.scene),
-                                                   ("materials", _materials_path(args))])
+    if args.cmd == "run":  # before the run: a long run must not end in a path error
+        check_output(args.output, inputs=[("scene", args.scene),
+                                          ("materials", _materials_path(args))])
     # the numerical core (numba) is loaded only for an input that passed the checks above
     from granular.scene.build import build_scene
 
@@ -223,7 +222,7 @@ def _execute(args: argparse.Namespace) -> int:
         res = run(scene.system, scene.duration, scene.record, scene.numerics, **kwargs)
     finally:
         progress.close()
-    write_netcdf(to_dataset(res, scene.hash, scene.name), target)
+    write_netcdf(to_dataset(res, scene.hash, scene.name), args.output)
     print(f"{escape(str(args.output), 200)}: {res.nsteps} steps of {res.dt:.3e} s, energy "
           f"error {res.energy_error:.1e}, stability margin {res.stability_margin:.0f}, "
           f"{res.wall_time:.2f} s")

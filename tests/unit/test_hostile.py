@@ -63,12 +63,37 @@ class Result:
     max_rss_mb: float
 
 
+# The child reports its own peak resident memory (VmHWM of its process image, counted
+# from exec) at exit: the rusage of a forked child also counts the parent's memory at the
+# fork, which in a long pytest session is hundreds of MB.
+_RUNNER = """\
+import atexit, os, runpy, sys
+def _peak():
+    with open("/proc/self/status") as f:
+        kb = next(int(ln.split()[1]) for ln in f if ln.startswith("VmHWM:"))
+    with open(os.environ["GRANULAR_TEST_PEAK"], "w") as f:
+        f.write(str(kb))
+atexit.register(_peak)
+sys.argv = ["granular", *sys.argv[1:]]
+runpy.run_module("granular.cli", run_name="__main__", alter_sys=True)
+"""
+
+
 def cli(*args: object, cwd: Path, timeout: float = 120.0) -> Result:
-    """Run ``python -m granular.cli ARGS`` and measure its wall time and peak memory."""
+    """Run the CLI (as ``python -m granular.cli ARGS``) and measure its wall time and
+    peak memory."""
+    import tempfile
+
+    fd, peak_file = tempfile.mkstemp(prefix="granular-peak-")
+    os.close(fd)
+    env = _env()
+    env["GRANULAR_TEST_PEAK"] = peak_file
+    use_proc = Path("/proc/self/status").exists()
+    cmd = [sys.executable, "-c", _RUNNER] if use_proc else [sys.executable, "-m",
+                                                            "granular.cli"]
     t0 = time.perf_counter()
-    p = subprocess.Popen([sys.executable, "-m", "granular.cli", *map(str, args)], cwd=cwd,
-                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         stdin=subprocess.DEVNULL)
+    p = subprocess.Popen([*cmd, *map(str, args)], cwd=cwd, env=env, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, stdin=subprocess.DEVNULL)
     timer = threading.Timer(timeout, p.kill)
     timer.start()
     try:
@@ -77,8 +102,16 @@ def cli(*args: object, cwd: Path, timeout: float = 120.0) -> Result:
     finally:
         timer.cancel()
     p.returncode = os.waitstatus_to_exitcode(status)
+    seconds = time.perf_counter() - t0
+    try:
+        peak_mb = int(Path(peak_file).read_text()) / 1024.0 if use_proc else \
+            usage.ru_maxrss / 1024.0
+    except ValueError:  # the child died before reporting
+        peak_mb = float("inf")
+    finally:
+        os.unlink(peak_file)
     return Result(p.returncode, out.decode(errors="replace"), err.decode(errors="replace"),
-                  time.perf_counter() - t0, usage.ru_maxrss / 1024.0)
+                  seconds, peak_mb)
 
 
 def one_line(r: Result) -> str:

@@ -3,10 +3,12 @@ config index checks, tested in-process (the CLI end to end is in test_hostile.py
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import io
 import os
 import signal
+import subprocess
 import time
 from pathlib import Path
 
@@ -179,30 +181,50 @@ def test_check_output_creates_nothing(tmp_path):
         check_output(tmp_path / "l.nc", [("scene", tmp_path / "s.yaml")])
 
 
-def test_read_only_folder_is_an_io_error(tmp_path):
-    import subprocess
-
-    ro = tmp_path / "ro"
-    ro.mkdir()
-    mounted = False
-    if os.geteuid() == 0:  # root writes through permission bits: use a read-only mount
-        r = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=1m", "tmpfs", str(ro)],
-                           capture_output=True)
-        if r.returncode != 0:
-            pytest.skip("running as root without permission to mount a read-only folder")
-        mounted = True
-    else:
-        ro.chmod(0o555)
+@contextlib.contextmanager
+def _tmpfs(folder: Path, options: str):
+    """Mount a small tmpfs on ``folder`` (root only; skips the test otherwise)."""
+    if os.geteuid() != 0:
+        pytest.skip("needs root to mount a small filesystem")
+    folder.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(folder)],
+                       capture_output=True)
+    if r.returncode != 0:
+        pytest.skip("no permission to mount a filesystem here")
     try:
+        yield folder
+    finally:
+        subprocess.run(["umount", str(folder)], check=True)
+
+
+def test_read_only_folder_is_an_io_error(tmp_path):
+    if os.geteuid() == 0:  # root writes through permission bits: use a read-only mount
+        ctx = _tmpfs(tmp_path / "ro", "ro,size=1m")
+    else:
+        (tmp_path / "ro").mkdir(mode=0o555)
+        ctx = contextlib.nullcontext(tmp_path / "ro")
+    with ctx as ro:
         with pytest.raises(OutputError, match=r"cannot create a file in .*(Read-only|denied)"):
             check_output(ro / "o.nc")
         with pytest.raises(OutputError):
             write_atomic(lambda tmp: Path(tmp).write_bytes(b"x"), ro / "o.nc")
-    finally:
-        if mounted:
-            subprocess.run(["umount", str(ro)], check=True)
-        else:
-            ro.chmod(0o755)
+
+
+def test_full_disk_during_the_write_keeps_the_old_file_and_leaves_no_temp(tmp_path):
+    import numpy as np
+    import xarray as xr
+
+    from granular.io.dataset import write_netcdf
+
+    with _tmpfs(tmp_path / "small", "size=256k") as small:
+        target = _previous(small)
+        ds = xr.Dataset({"x": ("t", np.arange(100_000.0))})  # 800 kB
+        check_output(target)  # a small probe fits: the run would start
+        # HDF5 reports ENOSPC as "NetCDF: HDF error": an I/O failure (CLI exit status 4)
+        with pytest.raises(OutputError, match="netCDF library failed writing .* MB free"):
+            write_netcdf(ds, target)
+        assert target.read_bytes() == b"previous"
+        assert sorted(p.name for p in small.iterdir()) == ["out.nc"]
 
 
 # ----------------------------------------------------------------------------- progress

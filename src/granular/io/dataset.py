@@ -7,6 +7,7 @@ in the global attributes.
 
 from __future__ import annotations
 
+import os
 import subprocess
 from functools import lru_cache
 from pathlib import Path
@@ -15,6 +16,7 @@ import numpy as np
 import xarray as xr
 
 from granular import __version__
+from granular.core.errors import OutputError
 from granular.io.atomic import write_atomic
 from granular.numerics.integrate import RunResult
 
@@ -150,7 +152,22 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None) 
     OutputError
         The filesystem refused the file.
     """
-    return write_atomic(lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"), path, isolate)
+    try:
+        return write_atomic(lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"), path, isolate)
+    except RuntimeError as exc:
+        # the netCDF/HDF5 library reports a failed write (full disk, quota, I/O error) as
+        # "NetCDF: HDF error" without an errno: an I/O failure, with the free space
+        if "NetCDF:" not in str(exc) and "HDF" not in str(exc):
+            raise
+        folder = Path(os.path.abspath(path)).parent
+        try:
+            st = os.statvfs(folder)
+            free = f"; {st.f_bavail * st.f_frsize / 1e6:.1f} MB free in {folder}"
+        except OSError:
+            free = ""
+        msg = str(exc).split(": ", 1)[-1] if str(exc).startswith("RuntimeError") else str(exc)
+        raise OutputError(str(path), f"the netCDF library failed writing ({msg}){free}"
+                          ) from None
 
 
 def study_attrs(results: list[RunResult], hashes: list[str], name: str) -> dict:
