@@ -87,6 +87,7 @@ def _parser() -> argparse.ArgumentParser:
 _CAUGHT = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP"))
                 if s is not None)
 _first_signal: list[int] = []
+_written: list[str] = []  # the output, once replaced (an interrupt after it says so)
 
 
 def _on_signal(signum: int, _frame: Any) -> None:
@@ -222,7 +223,9 @@ def _execute(args: argparse.Namespace) -> int:
         res = run(scene.system, scene.duration, scene.record, scene.numerics, **kwargs)
     finally:
         progress.close()
-    write_netcdf(to_dataset(res, scene.hash, scene.name), args.output)
+    _written.clear()
+    write_netcdf(to_dataset(res, scene.hash, scene.name), args.output,
+                 on_replaced=lambda: _written.append(escape(str(args.output), 200)))
     print(f"{escape(str(args.output), 200)}: {res.nsteps} steps of {res.dt:.3e} s, energy "
           f"error {res.energy_error:.1e}, stability margin {res.stability_margin:.0f}, "
           f"{res.wall_time:.2f} s")
@@ -248,7 +251,8 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt as exc:  # Interrupted, or Ctrl-C before the handlers
         signum = exc.signum if isinstance(exc, Interrupted) else int(signal.SIGINT)
         name = exc.signame if isinstance(exc, Interrupted) else "SIGINT"
-        _say("interrupted", f"{name}; nothing was written")
+        _say("interrupted", f"{name}; " + (f"after {_written[0]} was written" if _written
+                                             else "nothing was written"))
         if debug:
             raise
         if argv is None:  # a program, not a call: skip numba's 0.3 s of interpreter teardown

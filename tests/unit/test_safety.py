@@ -138,6 +138,32 @@ def test_interrupt_during_an_isolated_write_kills_the_writer_at_once(tmp_path):
     assert _leftovers(tmp_path) == []
 
 
+def test_a_signal_during_the_replacement_waits_until_it_is_recorded(tmp_path):
+    target = _previous(tmp_path)
+
+    class Stop(Exception):
+        pass
+
+    def handler(_signum, _frame):
+        raise Stop
+
+    seen = []
+
+    def replaced() -> None:
+        os.kill(os.getpid(), signal.SIGTERM)  # held back until the record below is made
+        seen.append(target.read_bytes())
+
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        with pytest.raises(Stop):
+            write_atomic(lambda tmp: Path(tmp).write_bytes(b"new"), target, isolate=False,
+                         on_replaced=replaced)
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    assert seen == [b"new"] and target.read_bytes() == b"new"
+    assert _leftovers(tmp_path) == []
+
+
 @pytest.mark.parametrize("isolate", [True, False])
 def test_writer_errors_leave_the_target_and_no_temp(tmp_path, isolate):
     target = _previous(tmp_path)

@@ -225,9 +225,10 @@ def check_output(path: str | Path, inputs: Iterable[tuple[str, str | Path]] = ()
     except OSError as exc:
         raise OutputError(say, f"cannot create a file in {_say(folder)} ({exc.strerror})"
                           ) from None
-    os.close(fd)
-    with contextlib.suppress(OSError):
-        os.unlink(probe)
+    try:
+        os.close(fd)
+    finally:  # also when a signal arrives just now
+        _unlink(probe)
     return target
 
 
@@ -307,7 +308,8 @@ def _run_in_child(write: Callable[[str], None], tmp: str) -> None:
 
 
 def write_atomic(write: Callable[[str], None], path: str | Path,
-                 isolate: bool | None = None) -> Path:
+                 isolate: bool | None = None,
+                 on_replaced: Callable[[], None] | None = None) -> Path:
     """Write a file atomically through ``write(temporary_path)``.
 
     Parameters
@@ -320,6 +322,10 @@ def write_atomic(write: Callable[[str], None], path: str | Path,
         Run ``write`` in a forked child process, so that a signal stops it at once and
         it can never deadlock on an interrupt. Default: where ``os.fork`` exists and
         the caller runs a single thread (forking a multi-threaded process is unsafe).
+    on_replaced : callable, optional
+        Called right after the output is replaced, with SIGINT, SIGTERM and SIGHUP held
+        back from the replacement until it returns: a signal handler then always knows
+        whether the output was written.
 
     Returns
     -------
@@ -349,7 +355,10 @@ def write_atomic(write: Callable[[str], None], path: str | Path,
         else:
             write(str(tmp))
         os.chmod(tmp, mode)
-        os.replace(tmp, target)
+        with _signals_held():
+            os.replace(tmp, target)
+            if on_replaced is not None:
+                on_replaced()
     except OSError as exc:
         _unlink(tmp)
         reason = exc.strerror or (errno.errorcode.get(exc.errno or 0) if exc.errno else None)
@@ -358,6 +367,21 @@ def write_atomic(write: Callable[[str], None], path: str | Path,
         _unlink(tmp)
         raise
     return target
+
+
+@contextlib.contextmanager
+def _signals_held():
+    """Hold back SIGINT, SIGTERM and SIGHUP (delivered on exit) where possible."""
+    held = {signal.SIGINT, signal.SIGTERM, getattr(signal, "SIGHUP", signal.SIGTERM)}
+    try:
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    except (AttributeError, OSError, ValueError):
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def _unlink(p: Path) -> None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
 
@@ -125,7 +126,8 @@ def to_dataset(res: RunResult, scene_hash: str = "", scene_name: str = "",
     return ds
 
 
-def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None) -> Path:
+def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None,
+                 on_replaced: Callable[[], None] | None = None) -> Path:
     """Write ``ds`` to ``path`` atomically (see :mod:`granular.io.atomic`).
 
     The data go to a temporary file in the same folder, which replaces ``path`` only
@@ -139,7 +141,7 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None) 
     ----------
     ds : xarray.Dataset
     path : str or Path
-    isolate : bool, optional
+    isolate, on_replaced : optional
         See :func:`granular.io.atomic.write_atomic`.
 
     Returns
@@ -153,7 +155,8 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None) 
         The filesystem refused the file.
     """
     try:
-        return write_atomic(lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"), path, isolate)
+        return write_atomic(lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"), path, isolate,
+                            on_replaced)
     except RuntimeError as exc:
         # the netCDF/HDF5 library reports a failed write (full disk, quota, I/O error) as
         # "NetCDF: HDF error" without an errno: an I/O failure, with the free space
