@@ -19,11 +19,27 @@ complete new file (see :mod:`granular.io.atomic`).
 from __future__ import annotations
 
 import math
+import os
 import signal
 import sys
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from granular.core.errors import Interrupted, OutputError, RunRefused, SceneError
+# As a program, note a signal that arrives while the modules load; main() then stops
+# with the one-line message (an import interrupted by KeyboardInterrupt would print a
+# traceback). Imported as a library, nothing is changed.
+_early: list[int] = []
+
+
+def _note(signum: int, _frame: Any) -> None:
+    _early.append(signum)
+
+
+if __name__ == "__main__" or os.path.basename(sys.argv[0]) == "granular":
+    for _sig in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(_sig) is not signal.SIG_IGN:
+            signal.signal(_sig, _note)
+
+from granular.core.errors import Interrupted, OutputError, RunRefused, SceneError  # noqa: E402
 
 if TYPE_CHECKING:
     import argparse
@@ -101,6 +117,8 @@ def _install_signal_handlers() -> None:
     """SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` (a signal ignored when the
     process started, as under ``nohup``, stays ignored)."""
     _first_signal.clear()
+    if _early:
+        _first_signal.append(_early[0])
     for sig in _CAUGHT:
         try:
             if signal.getsignal(sig) is signal.SIG_IGN:
@@ -232,11 +250,29 @@ def _execute(args: argparse.Namespace) -> int:
     return 0
 
 
-def _say(kind: str, message: str) -> None:
-    from granular.io.safety import escape
+# invisible characters escaped even when granular.io.safety is not (or half) imported:
+# bidirectional overrides and isolates, zero-width characters, line separators, BOM
+_INVISIBLE = frozenset([*range(0x200B, 0x2010), *range(0x2028, 0x202F),
+                        *range(0x2066, 0x206A), 0xFEFF])
 
+
+def _basic_escape(text: str, limit: int) -> str:
+    """Import-free fallback of :func:`granular.io.safety.escape`."""
+    out = "".join(f"\\x{ord(c):02x}" if ord(c) < 0x20 or 0x7F <= ord(c) < 0xA0
+                  else f"\\u{ord(c):04x}" if ord(c) in _INVISIBLE else c for c in text)
+    return out if len(out) <= limit else out[: limit - 3] + "..."
+
+
+def _say(kind: str, message: str) -> None:
+    """Write the one line. Imports nothing: it also runs after an interrupt that may
+    have left a module half imported."""
+    safety = sys.modules.get("granular.io.safety")
     try:
-        sys.stderr.write(f"granular: {kind}: {escape(message, 600)}\n")
+        line = safety.escape(message, 600)  # type: ignore[union-attr]
+    except Exception:  # noqa: BLE001 - not imported, or half imported
+        line = _basic_escape(message, 600)
+    try:
+        sys.stderr.write(f"granular: {kind}: {line}\n")
         sys.stderr.flush()
     except (OSError, ValueError):
         pass
@@ -273,6 +309,8 @@ def _main(argv: list[str] | None, debug: bool) -> int:
 
     if not debug:  # numpy's overflow warnings would add lines to the one-line promise
         warnings.simplefilter("ignore")
+    if _early:  # a signal arrived while the modules loaded
+        raise Interrupted(_early[0])
     try:
         try:
             args = _parser().parse_args(argv)

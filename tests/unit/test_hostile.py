@@ -603,3 +603,32 @@ def test_sigkill_during_a_write_leaves_only_a_hidden_temp_that_the_next_run_remo
     r = cli("run", "small.yaml", "-o", "out.nc", cwd=tmp_path)
     assert r.rc == 0, r.stderr
     assert sorted(x.name for x in tmp_path.iterdir()) == ["big.yaml", "out.nc", "small.yaml"]
+
+
+def test_interrupt_at_any_moment_of_start_up_is_one_line(tmp_path):
+    """SIGINT while the CLI imports its modules (yaml, numpy, numba) and builds the
+    scene: one line and 130, or a completed check; never a traceback. (The first few
+    tens of milliseconds belong to the interpreter's own start-up, before any of the
+    package runs, and are not tested.)"""
+    (tmp_path / "s.yaml").write_text(GOOD_TEXT)
+
+    def trial(delay: float) -> tuple[int, str]:
+        p = subprocess.Popen([sys.executable, "-m", "granular.cli", "check", "s.yaml"],
+                             cwd=tmp_path, env=_env(), stdin=subprocess.DEVNULL,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        time.sleep(delay)
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=60)
+        return p.returncode, err.decode()
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        results = list(pool.map(trial, [0.3, 0.4, 0.5, 0.65, 0.8, 1.0, 1.2, 1.5]))
+    interrupted = 0
+    for rc, err in results:
+        assert "Traceback" not in err, err
+        if rc == 130:
+            assert err == "granular: interrupted: SIGINT; nothing was written\n"
+            interrupted += 1
+        else:
+            assert rc == 0 and err == "", (rc, err)
+    assert interrupted >= 4  # most trials land inside the start-up
