@@ -283,7 +283,14 @@ def main(argv: list[str] | None = None) -> int:
     _install_signal_handlers()
     debug = "--debug" in (sys.argv[1:] if argv is None else argv)
     try:
-        return _main(argv, debug)
+        code = _main(argv, debug)
+        if argv is None:  # done: a signal during the interpreter's teardown changes nothing
+            for sig in _CAUGHT:
+                try:
+                    signal.signal(sig, signal.SIG_IGN)
+                except (ValueError, OSError):
+                    pass
+        return code
     except KeyboardInterrupt as exc:  # Interrupted, or Ctrl-C before the handlers
         signum = exc.signum if isinstance(exc, Interrupted) else int(signal.SIGINT)
         name = exc.signame if isinstance(exc, Interrupted) else "SIGINT"
