@@ -1,69 +1,362 @@
 """Command line: ``granular run SCENE.yaml -o OUT.nc`` and ``granular check SCENE.yaml``.
 
-Exit codes: 0 success; 2 invalid scene or arguments (one line naming the key and the
-allowed range); 3 the run was refused (unstable or inaccurate). Nothing is written
-unless the run succeeds.
+Every failure ends in one line on stderr naming the key or the path and what is
+allowed, with the exit status of its kind (no traceback unless ``--debug``):
+
+====  ==========================================================================
+0     success
+1     internal error (a bug: rerun with ``--debug`` and report the traceback)
+2     bad input: scene, material table, arguments, output path given
+3     the run was refused by the numerical checks (or would be too large)
+4     the output could not be written (folder, permissions, space)
+130   interrupted by SIGINT (Ctrl-C); 143 SIGTERM; 129 SIGHUP
+====  ==========================================================================
+
+Nothing is written unless the run succeeds; an existing output is replaced only by a
+complete new file (see :mod:`granular.io.atomic`).
 """
 
 from __future__ import annotations
 
-import argparse
+import math
+import os
+import signal
 import sys
-from pathlib import Path
+from typing import TYPE_CHECKING, Any, NoReturn
 
-from granular.core.errors import GranularError, RunRefused, SceneError
+# As a program, note a signal that arrives while the modules load; main() then stops
+# with the one-line message (an import interrupted by KeyboardInterrupt would print a
+# traceback). Imported as a library, nothing is changed.
+_early: list[int] = []
 
-__all__ = ["main"]
+
+def _note(signum: int, _frame: Any) -> None:
+    _early.append(signum)
+
+
+if __name__ == "__main__" or os.path.basename(sys.argv[0]) == "granular":
+    for _sig in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(_sig) is not signal.SIG_IGN:
+            signal.signal(_sig, _note)
+
+from granular.core.errors import Interrupted, OutputError, RunRefused, SceneError  # noqa: E402
+
+if TYPE_CHECKING:
+    import argparse
+    from typing import IO
+
+# Only the modules above are imported before main() installs its signal handlers; the
+# rest (argparse, yaml, numpy, numba) load after, so an early Ctrl-C is caught too.
+
+__all__ = ["main", "EXIT_INPUT", "EXIT_REFUSED", "EXIT_IO", "EXIT_INTERNAL"]
+
+EXIT_INTERNAL = 1
+EXIT_INPUT = 2
+EXIT_REFUSED = 3
+EXIT_IO = 4
+
+_DESCRIPTION = ("Run a granular chain described in a YAML scene file and write a netCDF "
+                "dataset, or check the scene. Exit status: 0 success, 2 bad input, 3 run "
+                "refused by the numerical checks, 4 output not writable, 130/143 "
+                "interrupted (SIGINT/SIGTERM), 1 internal error.")
+_EPILOG = "Scene format and examples: README.md, section 'Running your own chain'."
+
+
+class _UsageError(Exception):
+    """Bad command-line arguments (argparse's complaint, as one line)."""
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="granular", description=__doc__.splitlines()[0])
-    sub = p.add_subparsers(dest="cmd", required=True)
-    r = sub.add_parser("run", help="integrate a scene and write a netCDF dataset")
-    r.add_argument("scene", type=Path)
-    r.add_argument("-o", "--output", type=Path, required=True, help="output .nc file")
-    r.add_argument("--materials", type=Path, default=None, help="material table (YAML)")
-    c = sub.add_parser("check", help="validate a scene and print its time step")
-    c.add_argument("scene", type=Path)
-    c.add_argument("--materials", type=Path, default=None)
+    import argparse
+    from pathlib import Path
+
+    from granular import __version__
+
+    class _Parser(argparse.ArgumentParser):
+        def error(self, message: str) -> NoReturn:
+            raise _UsageError(message)
+
+    p = _Parser(prog="granular", description=_DESCRIPTION, epilog=_EPILOG)
+    p.add_argument("--version", action="version", version=f"granular-chains {__version__}")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--materials", type=Path, default=None, metavar="FILE",
+                        help="material table (YAML; default: config/materials.yaml or "
+                             "$GRANULAR_MATERIALS)")
+    common.add_argument("--debug", action="store_true",
+                        help="show the Python traceback of a failure")
+    sub = p.add_subparsers(dest="cmd", required=True, metavar="COMMAND",
+                           parser_class=_Parser)
+    r = sub.add_parser("run", parents=[common], description="Integrate a scene and write "
+                       "its dataset (atomically) to OUT.nc.",
+                       help="integrate a scene and write a netCDF dataset")
+    r.add_argument("scene", type=Path, metavar="SCENE.yaml")
+    r.add_argument("-o", "--output", type=Path, required=True, metavar="OUT.nc",
+                   help="output file (.nc); replaced only by a complete new file")
+    c = sub.add_parser("check", parents=[common], description="Validate a scene and print "
+                       "its time step and number of steps; nothing is written.",
+                       help="validate a scene and print its time step")
+    c.add_argument("scene", type=Path, metavar="SCENE.yaml")
     return p
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    try:
-        from granular.core.materials import load_materials
-        from granular.io.dataset import to_dataset, write_netcdf
-        from granular.numerics.integrate import choose_dt, run
-        from granular.scene import load_scene
+# ----------------------------------------------------------------------------- signals
+_CAUGHT = tuple(s for s in (getattr(signal, n, None) for n in ("SIGINT", "SIGTERM", "SIGHUP"))
+                if s is not None)
+_first_signal: list[int] = []
+_written: list[str] = []  # the output, once replaced (an interrupt after it says so)
 
-        mats = load_materials(args.materials) if args.materials else None
-        scene = load_scene(args.scene, mats)
-        if args.cmd == "check":
-            dt, dt_crit = choose_dt(scene.system, scene.duration, scene.numerics)
-            print(f"{scene.name}: {scene.n_particles} particles, {scene.system.n_links} "
-                  f"contacts, dt = {dt:.3e} s (limit {dt_crit:.3e} s), "
-                  f"{int(scene.duration / dt) + 1} steps")
-            return 0
-        if args.output.suffix != ".nc":
-            raise SceneError("output", f"must end in .nc, got {str(args.output)!r}")
-        if args.output.is_dir():
-            raise SceneError("output", f"{str(args.output)!r} is a directory")
-        res = run(scene.system, scene.duration, scene.record, scene.numerics)
-        write_netcdf(to_dataset(res, scene.hash, scene.name), args.output)
-        print(f"{args.output}: {res.nsteps} steps of {res.dt:.3e} s, energy error "
-              f"{res.energy_error:.1e}, stability margin {res.stability_margin:.0f}, "
-              f"{res.wall_time:.2f} s")
+
+def _on_signal(signum: int, _frame: Any) -> None:
+    if _first_signal:  # already stopping: let the cleanup finish
+        return
+    _first_signal.append(signum)
+    raise Interrupted(signum)
+
+
+def _install_signal_handlers() -> None:
+    """SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` (a signal ignored when the
+    process started, as under ``nohup``, stays ignored)."""
+    _first_signal.clear()
+    if _early:
+        _first_signal.append(_early[0])
+    for sig in _CAUGHT:
+        try:
+            if signal.getsignal(sig) is signal.SIG_IGN:
+                continue
+            signal.signal(sig, _on_signal)
+        except (ValueError, OSError):  # not the main thread
+            pass
+
+
+# ----------------------------------------------------------------------------- progress
+class _Progress:
+    """A progress line on a terminal: ``steps done / total (percent), ETA``.
+
+    Silent unless ``stream`` is a terminal and the run has lasted ``after`` seconds;
+    redrawn at most every ``every`` seconds; erased by :meth:`close`.
+    """
+
+    def __init__(self, stream: IO[str], after: float = 2.0, every: float = 0.25) -> None:
+        import time
+
+        self._clock = time.monotonic
+        try:
+            self.enabled = stream.isatty()
+        except (AttributeError, ValueError):
+            self.enabled = False
+        self.stream = stream
+        self.after = after
+        self.every = every
+        self.start = self._clock()
+        self.pass_start = self.start
+        self.last_draw = 0.0
+        self.last_done = -1
+        self.npass = 1
+        self.drawn = False
+
+    def __call__(self, done: int, total: int) -> None:
+        if not self.enabled:
+            return
+        now = self._clock()
+        if done < self.last_done:  # the run is repeated with a finer step
+            self.npass += 1
+            self.pass_start = now
+        self.last_done = done
+        if now - self.start < self.after or now - self.last_draw < self.every or total <= 0:
+            return
+        self.last_draw = now
+        frac = min(1.0, done / total)
+        elapsed = now - self.pass_start
+        eta = elapsed * (1.0 - frac) / frac if frac > 0 else math.inf
+        eta_s = "?" if not math.isfinite(eta) else (f"{eta:.0f} s" if eta < 120
+                                                     else f"{eta / 60:.0f} min")
+        again = f" (pass {self.npass}, finer step)" if self.npass > 1 else ""
+        self.stream.write(f"\rgranular: {done}/{total} steps ({100 * frac:.0f} %), "
+                          f"ETA {eta_s}{again}\x1b[K")
+        self.stream.flush()
+        self.drawn = True
+
+    def close(self) -> None:
+        if self.drawn:
+            self.stream.write("\r\x1b[K")
+            self.stream.flush()
+            self.drawn = False
+
+
+# ----------------------------------------------------------------------------- commands
+def _time_step(scene: Any) -> tuple[float, float, int]:
+    """The scene's step, its limit and step count, or a refusal naming the cause
+    (the same checks as :func:`granular.numerics.integrate.run`)."""
+    from granular.numerics.integrate import check_interval, choose_dt
+
+    dt, dt_crit = choose_dt(scene.system, scene.duration, scene.numerics)
+    check_interval(scene.record, dt)
+    return dt, dt_crit, max(1, math.ceil(scene.duration / dt - 1e-9))
+
+
+def _materials_path(args: argparse.Namespace) -> Any:
+    from granular.core.materials import default_materials_path
+
+    return args.materials if args.materials is not None else default_materials_path()
+
+
+def _execute(args: argparse.Namespace) -> int:
+    import inspect
+
+    from granular.core.materials import load_materials
+    from granular.io.atomic import check_output
+    from granular.io.safety import escape
+    from granular.scene.load import read_scene_file
+
+    raw = read_scene_file(args.scene)
+    mats = load_materials(args.materials) if args.materials is not None else None
+    if args.cmd == "run":  # before the run: a long run must not end in a path error
+        check_output(args.output, inputs=[("scene", args.scene),
+                                          ("materials", _materials_path(args))])
+    # the numerical core (numba) is loaded only for an input that passed the checks above
+    from granular.scene.build import build_scene
+
+    scene = build_scene(raw, mats)
+    dt, dt_crit, steps = _time_step(scene)
+    if args.cmd == "check":
+        print(f"{escape(scene.name, 200)}: {scene.n_particles} particles, "
+              f"{scene.system.n_links} contacts, dt = {dt:.3e} s (limit {dt_crit:.3e} s), "
+              f"{steps} steps")
         return 0
+    from granular.io.dataset import to_dataset, write_netcdf
+    from granular.numerics.integrate import run
+
+    progress = _Progress(sys.stderr)
+    kwargs = {"progress": progress} if "progress" in inspect.signature(run).parameters else {}
+    try:
+        res = run(scene.system, scene.duration, scene.record, scene.numerics, **kwargs)
+    finally:
+        progress.close()
+    _written.clear()
+    write_netcdf(to_dataset(res, scene.hash, scene.name), args.output,
+                 on_replaced=lambda: _written.append(escape(str(args.output), 200)))
+    print(f"{escape(str(args.output), 200)}: {res.nsteps} steps of {res.dt:.3e} s, energy "
+          f"error {res.energy_error:.1e}, stability margin {res.stability_margin:.0f}, "
+          f"{res.wall_time:.2f} s")
+    return 0
+
+
+# invisible characters escaped even when granular.io.safety is not (or half) imported:
+# bidirectional overrides and isolates, zero-width characters, line separators, BOM
+_INVISIBLE = frozenset([*range(0x200B, 0x2010), *range(0x2028, 0x202F),
+                        *range(0x2066, 0x206A), 0xFEFF])
+
+
+def _basic_escape(text: str, limit: int) -> str:
+    """Import-free fallback of :func:`granular.io.safety.escape`."""
+    out = "".join(f"\\x{ord(c):02x}" if ord(c) < 0x20 or 0x7F <= ord(c) < 0xA0
+                  else f"\\u{ord(c):04x}" if ord(c) in _INVISIBLE else c for c in text)
+    return out if len(out) <= limit else out[: limit - 3] + "..."
+
+
+def _say(kind: str, message: str) -> None:
+    """Write the one line. Imports nothing: it also runs after an interrupt that may
+    have left a module half imported."""
+    safety = sys.modules.get("granular.io.safety")
+    try:
+        line = safety.escape(message, 600)  # type: ignore[union-attr]
+    except Exception:  # noqa: BLE001 - not imported, or half imported
+        line = _basic_escape(message, 600)
+    try:
+        sys.stderr.write(f"granular: {kind}: {line}\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; returns the exit status (see the module docstring)."""
+    _install_signal_handlers()
+    debug = "--debug" in (sys.argv[1:] if argv is None else argv)
+    try:
+        code = _main(argv, debug)
+        if argv is None:  # done: a signal during the interpreter's teardown changes nothing
+            for sig in _CAUGHT:
+                try:
+                    signal.signal(sig, signal.SIG_IGN)
+                except (ValueError, OSError):
+                    pass
+        return code
+    except KeyboardInterrupt as exc:  # Interrupted, or Ctrl-C before the handlers
+        signum = exc.signum if isinstance(exc, Interrupted) else int(signal.SIGINT)
+        name = exc.signame if isinstance(exc, Interrupted) else "SIGINT"
+        _say("interrupted", f"{name}; " + (f"after {_written[0]} was written" if _written
+                                             else "nothing was written"))
+        if debug:
+            raise
+        if argv is None:  # a program, not a call: skip numba's 0.3 s of interpreter teardown
+            import os
+
+            try:
+                sys.stdout.flush()
+            except (OSError, ValueError):
+                pass
+            os._exit(128 + signum)
+        return 128 + signum
+
+
+def _main(argv: list[str] | None, debug: bool) -> int:
+    import contextlib
+    import os
+    import warnings
+
+    if not debug:  # numpy's overflow warnings would add lines to the one-line promise
+        warnings.simplefilter("ignore")
+    if _early:  # a signal arrived while the modules loaded
+        raise Interrupted(_early[0])
+    try:
+        try:
+            args = _parser().parse_args(argv)
+        except SystemExit as exc:  # --help, --version
+            return int(exc.code or 0)
+        return _execute(args)
+    except _UsageError as exc:
+        if debug:
+            raise
+        _say("error", f"{exc} (see granular --help)")
+        return EXIT_INPUT
     except SceneError as exc:
-        print(f"granular: error: {exc}", file=sys.stderr)
-        return 2
+        if debug:
+            raise
+        _say("error", str(exc))
+        return EXIT_INPUT
     except RunRefused as exc:
-        print(f"granular: refused: {exc}", file=sys.stderr)
-        return 3
-    except GranularError as exc:  # pragma: no cover - other package errors
-        print(f"granular: error: {exc}", file=sys.stderr)
-        return 2
+        if debug:
+            raise
+        _say("refused", str(exc))
+        return EXIT_REFUSED
+    except OutputError as exc:
+        if debug:
+            raise
+        _say("error", f"output {exc}")
+        return EXIT_IO
+    except BrokenPipeError:  # stdout closed early (granular check s.yaml | head -c0)
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + 13
+    except MemoryError:
+        if debug:
+            raise
+        _say("refused", "out of memory; record less (raise record.interval, record fewer "
+                        "particles and contacts) or shorten the run")
+        return EXIT_REFUSED
+    except OSError as exc:
+        if debug:
+            raise
+        where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
+        _say("error", f"I/O error{where}: {exc.strerror or exc}")
+        return EXIT_IO
+    except Exception as exc:  # a bug: one line, the traceback with --debug
+        if debug:
+            raise
+        _say("internal error", f"{type(exc).__name__}: {exc} (rerun with --debug for the "
+                               "traceback and report it)")
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":  # pragma: no cover

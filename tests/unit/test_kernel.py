@@ -358,5 +358,15 @@ def test_a_record_interval_below_the_step_is_refused(steel):
     from granular.core.errors import SceneError
 
     s = sphere_chain(steel, 5, R, V0, wall=True)
-    with pytest.raises(SceneError, match="record.interval: must be at least the time step"):
+    with pytest.raises(SceneError, match="record.interval: 1e-15 s is shorter than the time"):
         run(s, 1e-4, Record(fields=("velocity",), interval=1e-15))
+
+
+def test_a_time_step_that_underflows_is_refused():
+    from granular.laws.contact import power_law
+    from granular.numerics.integrate import choose_dt
+
+    s = System(mass=[1e-30, 1e-30], u0=[0, 0], v0=[1e4, 0.0], left=[0], right=[1],
+               laws=[power_law(1e300, 1.0)], gap=[0.0], spacing=[0.02])
+    with pytest.raises(RunRefused, match="time step underflows"):
+        choose_dt(s, 1e-3, Numerics())

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 import subprocess
-import tempfile
+from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
 
@@ -17,6 +17,8 @@ import numpy as np
 import xarray as xr
 
 from granular import __version__
+from granular.core.errors import OutputError
+from granular.io.atomic import write_atomic
 from granular.io.variables import attrs
 from granular.laws import registry
 from granular.numerics.batch import BatchResult
@@ -188,25 +190,51 @@ def batch_dataset(batch: BatchResult, parameters: dict[str, tuple[np.ndarray, di
     return ds
 
 
-def write_netcdf(ds: xr.Dataset, path: str | Path) -> Path:
-    """Write ``ds`` to ``path`` atomically.
+def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None,
+                 on_replaced: Callable[[], None] | None = None) -> Path:
+    """Write ``ds`` to ``path`` atomically (see :mod:`granular.io.atomic`).
 
     The data go to a temporary file in the same folder, which replaces ``path`` only
-    once complete: a failed write leaves no file, and an existing file stays intact
-    until the new one is whole.
+    once complete: a failed or interrupted write leaves no file, and an existing file
+    stays intact until the new one is whole. The netCDF library runs in a child process
+    (``isolate``), so Ctrl-C or SIGTERM stops a large write at once instead of
+    deadlocking in it. A symbolic link is written through; a replaced file keeps its
+    permission bits.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+    path : str or Path
+    isolate, on_replaced : optional
+        See :func:`granular.io.atomic.write_atomic`.
+
+    Returns
+    -------
+    Path
+        The file written.
+
+    Raises
+    ------
+    OutputError
+        The filesystem refused the file.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    os.close(fd)
     try:
-        ds.to_netcdf(tmp, engine="netcdf4")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+        return write_atomic(lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"), path, isolate,
+                            on_replaced)
+    except RuntimeError as exc:
+        # the netCDF/HDF5 library reports a failed write (full disk, quota, I/O error) as
+        # "NetCDF: HDF error" without an errno: an I/O failure, with the free space
+        if "NetCDF:" not in str(exc) and "HDF" not in str(exc):
+            raise
+        folder = Path(os.path.abspath(path)).parent
+        try:
+            st = os.statvfs(folder)
+            free = f"; {st.f_bavail * st.f_frsize / 1e6:.1f} MB free in {folder}"
+        except OSError:
+            free = ""
+        msg = str(exc).split(": ", 1)[-1] if str(exc).startswith("RuntimeError") else str(exc)
+        raise OutputError(str(path), f"the netCDF library failed writing ({msg}){free}"
+                          ) from None
 
 
 def study_attrs(results: list[RunResult], hashes: list[str], name: str) -> dict:

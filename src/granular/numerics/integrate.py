@@ -43,7 +43,8 @@ from granular.core.errors import RunRefused, SceneError
 from granular.core.system import System
 from granular.numerics import kernel
 
-__all__ = ["Numerics", "Record", "RunResult", "choose_dt", "run", "run_checked",
+__all__ = ["Numerics", "Record", "RunResult", "check_interval", "choose_dt", "run",
+           "run_checked",
            "stability_limit",
            "energy_errors", "CHUNK_SECONDS"]
 
@@ -279,7 +280,22 @@ def choose_dt(s: System, duration: float, numerics: Numerics,
         if not math.isfinite(dt):
             dt = duration / 1000.0
     dt = min(dt, duration / 10.0)
+    if not (math.isfinite(dt) and dt > 0.0):
+        raise RunRefused(f"the time step underflows to {dt:.3g} s (stability limit "
+                         f"{dt_crit:.3g} s): the scene's energy or stiffness is beyond double "
+                         "precision; check striker.velocity or piston.velocity, "
+                         "precompression and the contact laws")
     return dt, dt_crit
+
+
+def check_interval(record: Record, dt: float) -> None:
+    """Refuse a record interval shorter than the time step (samples are whole steps, so
+    it would record every step without saying so)."""
+    interval = record.interval
+    if interval is not None and interval < dt:
+        raise SceneError("record.interval", f"{interval:.3g} s is shorter than the time step "
+                                            f"{dt:.3g} s; give at least the time step, or "
+                                            "leave it out to record every step")
 
 
 def _index(sel, size: int) -> np.ndarray:
@@ -337,10 +353,7 @@ def run_checked(s: System, duration: float, record: Record | None = None,
                          "would run them backwards")
     inv_m = s.inv_mass
     dt, dt_crit0 = choose_dt(s, duration, numerics, inv_m)
-    if record.interval is not None and record.interval < 0.5 * dt:
-        raise SceneError("record.interval", f"must be at least the time step {dt:.3e} s "
-                                            f"(samples are whole steps), got "
-                                            f"{record.interval:.3e} s")
+    check_interval(record, dt)
     res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress, members)
     refined = 0
     while (check and numerics.dt is None and refined < numerics.refinements

@@ -24,6 +24,7 @@ import numpy as np
 from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials, resolve_material
 from granular.core.system import System
+from granular.io.safety import show
 from granular.laws import contact as C
 from granular.numerics.integrate import Numerics, Record
 from granular.scene.checks import (
@@ -37,6 +38,7 @@ from granular.scene.checks import (
     positive,
     required,
 )
+from granular.scene.precheck import precheck
 
 __all__ = ["Scene", "build_scene", "scene_hash", "SCENE_KEYS"]
 
@@ -351,8 +353,8 @@ def _gaps(raw: dict, N: int, L: int) -> np.ndarray:
     if "gaps" not in raw or raw["gaps"] is None:
         return gap
     if not isinstance(raw["gaps"], list):
-        raise SceneError("gaps", "must be a list of {after: particle number, size: m > 0}, "
-                                 f"got {raw['gaps']!r}")
+        raise SceneError("gaps", "must be a list of {after: i, size: g} (1 <= i < N, "
+                                 f"g > 0 m), or left out; got {show(raw['gaps'])}")
     for gi, g in enumerate(raw["gaps"]):
         key = f"gaps[{gi}]"
         mapping(g, key, {"after", "size"})
@@ -510,8 +512,7 @@ def build_scene(raw: dict, materials: dict[str, Material] | None = None) -> Scen
     SceneError
         The first invalid entry, with its key and allowed range.
     """
-    if not isinstance(raw, dict):
-        raise SceneError("scene", "must be a mapping")
+    precheck(raw)
     raw = copy.deepcopy(raw)
     mapping(raw, "", SCENE_KEYS)
     table = load_materials() if materials is None else materials
