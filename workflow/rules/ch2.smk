@@ -4,10 +4,6 @@ CH2_STUDIES = ["references", "validation", "maps", "core_shell_sweep", "sandwich
                "core_shell_layers", "sandwich_layers", "static"]
 
 
-def ch2_cfg(study):
-    return {"chain": config["ch2"]["chain"], **config["ch2"][study]}
-
-
 rule ch2_study:
     output:
         "results/ch2/{study}.nc",
@@ -15,31 +11,48 @@ rule ch2_study:
         study="|".join(CH2_STUDIES),
     params:
         func=lambda w: f"granular.studies.ch2:{w.study}",
-        cfg=lambda w: ch2_cfg(w.study),
-        materials=lambda w: materials_of(ch2_cfg(w.study)),
+        cfg=lambda w: merged_cfg("ch2", "chain", w.study),
+        materials=lambda w: materials_of(merged_cfg("ch2", "chain", w.study)),
+        code=code("granular.studies.ch2", "study"),
     log:
         "results/logs/ch2_{study}.log",
+    conda:
+        ENV
     script:
         "../scripts/study.py"
 
 
+STUDY_DATASETS.extend(expand("results/ch2/{study}.nc", study=CH2_STUDIES))
+
+# figure -> (study it reads, its kind in INVENTORY.md); one caption file for all, with
+# one branch per figure (a caption path cannot hold a wildcard)
 CH2_FIGURES = {
-    "fig6": "validation", "fig53": "validation", "fig7": "maps", "fig8": "core_shell_sweep",
-    "fig9": "core_shell_layers", "fig10": "core_shell_layers", "fig11": "sandwich_sweep",
-    "fig12": "sandwich_layers", "fig13": "sandwich_layers", "fig54": "static",
+    "fig6": ("validation", "S"), "fig7": ("maps", "R"), "fig8": ("core_shell_sweep", "R"),
+    "fig9": ("core_shell_layers", "R*"), "fig10": ("core_shell_layers", "R*"),
+    "fig11": ("sandwich_sweep", "R"), "fig12": ("sandwich_layers", "R*"),
+    "fig13": ("sandwich_layers", "R*"), "fig53": ("validation", "S"),
+    "fig54": ("static", "R"),
 }
 
 
 rule ch2_figure:
     input:
-        lambda w: f"results/ch2/{CH2_FIGURES[w.fig]}.nc",
+        lambda w: f"results/ch2/{CH2_FIGURES[w.fig][0]}.nc",
     output:
-        report(multiext("results/figures/ch2/{fig}", ".png", ".pdf"),
-               caption="../report/ch2_{fig}.rst", category="Chapter 2"),
+        png=report("results/figures/ch2/{fig}.png", caption="../report/ch2_figure.rst",
+                   category="Chapter 2",
+                   labels=lambda w: {"figure": f"Fig. {w.fig[3:]}",
+                                     "kind": CH2_FIGURES[w.fig][1]}),
+        pdf="results/figures/ch2/{fig}.pdf",
     wildcard_constraints:
         fig="|".join(CH2_FIGURES),
     params:
         func=lambda w: f"granular.figures.ch2:{w.fig}",
+        code=code("granular.figures.ch2", "figure"),
+    log:
+        "results/logs/ch2_{fig}.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -48,11 +61,15 @@ rule ch2_table1:
     output:
         multiext("results/tables/ch2/table1", ".csv", ".md"),
     params:
-        rows=config["ch2"]["validation"]["table1"],
-    run:
-        from granular.figures.ch2 import table1
-
-        table1(params.rows, Path(output[0]).with_suffix(""))
+        func="granular.figures.ch2:table1",
+        args=[config["ch2"]["validation"]["table1"]],
+        code=code("granular.figures.ch2", "figure"),
+    log:
+        "results/logs/ch2_table1.log",
+    conda:
+        ENV
+    script:
+        "../scripts/figure.py"
 
 
 rule ch2_table_speed_definitions:
@@ -62,6 +79,11 @@ rule ch2_table_speed_definitions:
         multiext("results/tables/ch2/speed_definitions", ".csv", ".md"),
     params:
         func="granular.figures.ch2:table_speed_definitions",
+        code=code("granular.figures.ch2", "figure"),
+    log:
+        "results/logs/ch2_table_speed_definitions.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -79,11 +101,17 @@ rule ch2_values:
         "results/ch2/values.yaml",
     params:
         func="granular.figures.ch2:values",
+        code=code("granular.figures.ch2", "values"),
+    log:
+        "results/logs/ch2_values.log",
+    conda:
+        ENV
     script:
         "../scripts/values.py"
 
 
 CHAPTER_VALUES.append("results/ch2/values.yaml")
+REPORT_TABLES.extend(["ch2/table1", "ch2/speed_definitions"])
 
 
 rule ch2:

@@ -1,19 +1,21 @@
 # Shared helpers: config validation, material tracking, and the chapter registry.
-import os
 from pathlib import Path
+
+import yaml
 
 from snakemake.utils import validate
 
 from granular.core.errors import SceneError
 from granular.core.materials import load_materials
+from granular.io.digest import code_digest
 from granular.scene import build_scene
 
 validate(config, "../schemas/config.schema.yaml")
 for _chapter in [k for k in config if k.startswith("ch")]:
     validate(config[_chapter], f"../schemas/{_chapter}.schema.yaml")
 
-# The package reads the material table named by the config.
-os.environ["GRANULAR_MATERIALS"] = str(Path(config["materials"]).resolve())
+# The material table named by the config. Studies get the constants of the materials
+# they use through their params (materials_of), never through the environment.
 MATERIALS = load_materials(config["materials"])
 
 
@@ -61,5 +63,42 @@ def materials_of(node):
     return dict(sorted(used.items()))
 
 
-# Every chapter's values file, for the paper-vs-pipeline table.
+# The software environment of every rule (pip dependencies of the package), for
+# `--software-deployment-method conda`; paths in rules are relative to their .smk file.
+ENV = "../envs/granular.yaml"
+SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
+
+
+def code(func, script):
+    """Digest of the package code a rule runs, for ``params``.
+
+    ``func`` is the ``module:function`` the rule calls, ``script`` the glue script of
+    workflow/scripts/ that calls it (its own package imports count too). The digest
+    covers the module and what it imports from the package, transitively
+    (granular.io.digest): editing figures/ch2.py reruns the Chapter 2 renderers only,
+    editing the kernel every study. Snakemake itself tracks the glue script.
+    """
+    return code_digest(func, scripts=(SCRIPTS / f"{script}.py",))
+
+
+def merged_cfg(chapter, shared, study):
+    """A study's params: the chapter's ``shared`` block merged with the study's own."""
+    return {shared: config[chapter][shared], **config[chapter][study]}
+
+
+def paper_values_of(chapter):
+    """``{id: {value, pm}}`` of one chapter's entries of config/paper_values.yaml, for
+    the rules that set the dissertation's numbers beside the pipeline's (tables,
+    figure annotations). Studies never receive them: editing a dissertation number
+    reruns no simulation."""
+    with open(config["paper_values"]) as fh:
+        entries = yaml.safe_load(fh).get(chapter, [])
+    return {e["id"]: {"value": e.get("value"), "pm": e.get("pm")} for e in entries}
+
+
+# Filled by the chapters: every values file (for the paper-vs-pipeline table), every
+# study dataset (for the report's numerics page) and every table "chN/<name>" of
+# results/tables/ that the report shows (rule report_table, workflow/rules/report.smk).
 CHAPTER_VALUES = []
+STUDY_DATASETS = []
+REPORT_TABLES = []

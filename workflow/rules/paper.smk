@@ -8,5 +8,14 @@ rule paper_vs_pipeline:
     output:
         csv="results/tables/paper_vs_pipeline.csv",
         md="results/tables/paper_vs_pipeline.md",
+        html=report("results/report/paper_vs_pipeline.html",
+                    caption="../report/paper_vs_pipeline.rst", category="Summary",
+                    labels={"page": "paper vs pipeline"}),
+    params:
+        code=code("granular.io.paper", "paper_vs_pipeline"),
+    log:
+        "results/logs/paper_vs_pipeline.log",
+    conda:
+        ENV
     script:
         "../scripts/paper_vs_pipeline.py"

@@ -1,13 +1,26 @@
-"""Run one study function of the package and write its dataset (thin glue)."""
+"""Run one study function of the package and write its dataset (thin glue).
+
+The study gets its config slice (``params.cfg``) and the constants of the materials it
+uses (``params.materials``, from config/materials.yaml via the rule), so a job's
+inputs are all in its params: nothing reaches it through the environment.
+"""
 
 import importlib
 import logging
 
+from granular.core.materials import Material
 from granular.io.dataset import write_netcdf
+from granular.io.provenance import job_provenance
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
+                    format="%(asctime)s %(message)s")
 module, func = snakemake.params.func.split(":")
-ds = getattr(importlib.import_module(module), func)(snakemake.params.cfg)
+table = {name: Material(name, float(m["E"]), float(m["rho"]), float(m["nu"]))
+         for name, m in snakemake.params.materials.items()}
+logging.info("start %s with materials %s", snakemake.params.func, sorted(table))
+ds = getattr(importlib.import_module(module), func)(snakemake.params.cfg, materials=table)
+ds.attrs.update(job_provenance(snakemake.params.cfg, snakemake.params.materials,
+                               snakemake.params.code))
 write_netcdf(ds, snakemake.output[0])
 logging.info("%s: energy error %.2e, stability margin %.0f", snakemake.output[0],
              ds.attrs["energy_error"], ds.attrs["stability_margin"])

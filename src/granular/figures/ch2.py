@@ -71,8 +71,9 @@ def fig7(ds: xr.Dataset, stem: str | Path) -> None:
     lo, hi = (int(x) for x in ds.attrs["region"])
     for row, conf, labs in zip(axs, ["S-W", "W-S"], [("a", "b"), ("d", "e")], strict=True):
         sel = ds.sel(configuration=conf)
+        # rasterized: a vector mesh of every contact at every sample is ~10 MB of PDF
         im = row[0].pcolormesh(ds.contact, ds.time * 1e3, sel.contact_force, shading="auto",
-                               cmap="viridis")
+                               cmap="viridis", rasterized=True)
         fig.colorbar(im, ax=row[0], label="contact force (N)")
         row[0].axvline(lo, color="w", ls=":")
         row[0].axvline(hi, color="w", ls=":")

@@ -31,8 +31,21 @@ def _name(material: str) -> str:
     return _PRETTY.get(str(material), str(material))
 
 
-def _refs(sensor: xr.Dataset) -> dict:
-    return json.loads(sensor.attrs.get("paper_refs", "{}"))
+def _refs(sensor: xr.Dataset, paper: dict | None = None) -> dict:
+    """``{case: {role: [{id, value, pm}]}}``: the paper ids the sensor study names per
+    case, with their values from ``paper`` (``{id: {value, pm}}`` of
+    config/paper_values.yaml, given by the table rules) where one is given."""
+    refs = json.loads(sensor.attrs.get("paper_refs", "{}"))
+    if paper is None:
+        return refs
+    for roles in refs.values():
+        for entries in roles.values():
+            for e in entries:
+                if e["id"] not in paper:
+                    raise KeyError(f"{e['id']!r} (config/ch3.yaml sensor.cases[].paper) is "
+                                   "not a ch3 id of config/paper_values.yaml")
+                e.update(value=paper[e["id"]].get("value"), pm=paper[e["id"]].get("pm"))
+    return refs
 
 
 def _ref(refs: dict, case: str, role: str) -> dict | None:
@@ -62,13 +75,14 @@ def _case(sensor: xr.Dataset, case: str) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- tables
-def table3(sensor: xr.Dataset, stem: str | Path) -> pd.DataFrame:
+def table3(sensor: xr.Dataset, stem: str | Path, paper: dict | None = None
+           ) -> pd.DataFrame:
     """Table 3: wave speeds, theory and DEM beside the dissertation's FE and experiment.
 
     Rows are the cases of the sensor study that carry a ``V_theory`` paper reference.
     Differences are relative to the DEM speed's reference column, in %.
     """
-    refs = _refs(sensor)
+    refs = _refs(sensor, paper)
     rows = []
     for case in sensor.case.values:
         th = _ref(refs, str(case), "V_theory")
@@ -100,9 +114,10 @@ def table3(sensor: xr.Dataset, stem: str | Path) -> pd.DataFrame:
     return _write_table(pd.DataFrame(rows), stem, note)
 
 
-def table4(sensor: xr.Dataset, stem: str | Path) -> pd.DataFrame:
+def table4(sensor: xr.Dataset, stem: str | Path, paper: dict | None = None
+           ) -> pd.DataFrame:
     """Table 4: DEM v_m and peak interval dT beside the experiment (brass and steel)."""
-    refs = _refs(sensor)
+    refs = _refs(sensor, paper)
     j = int(np.atleast_1d(sensor.attrs["sensors"])[-1])
     rows = []
     for case in sensor.case.values:
@@ -133,9 +148,10 @@ def table4(sensor: xr.Dataset, stem: str | Path) -> pd.DataFrame:
     return _write_table(pd.DataFrame(rows), stem, note)
 
 
-def table5(sensor: xr.Dataset, stem: str | Path) -> pd.DataFrame:
+def table5(sensor: xr.Dataset, stem: str | Path, paper: dict | None = None
+           ) -> pd.DataFrame:
     """Table 5: DEM phase speeds of the restricted pair (steel, aluminum) beside experiment."""
-    refs = _refs(sensor)
+    refs = _refs(sensor, paper)
     rows = []
     for case in sensor.case.values:
         ex = refs.get(str(case), {}).get("V_exp", [])
@@ -189,9 +205,10 @@ def table_groups(groups: xr.Dataset, stem: str | Path) -> pd.DataFrame:
 
 
 # ----------------------------------------------------------------------------- Fig. 16
-def fig16(sensor: xr.Dataset, stem: str | Path) -> None:
-    """Fig. 16 (simulation half): sensor-particle force of particles 5 and 10."""
-    refs = _refs(sensor)
+def fig16(sensor: xr.Dataset, stem: str | Path, paper: dict | None = None) -> None:
+    """Fig. 16 (simulation half): sensor-particle force of particles 5 and 10, with the
+    dissertation's speeds from ``paper`` (see :func:`_refs`)."""
+    refs = _refs(sensor, paper)
     cases = [str(c) for c in sensor.case.values if _ref(refs, str(c), "V_theory")]
     fig, axs = plt.subplots(1, len(cases), figsize=(4.6 * len(cases), 3.3),
                             constrained_layout=True, squeeze=False)

@@ -17,6 +17,7 @@ import numpy as np
 import xarray as xr
 
 from granular.core.errors import SceneError
+from granular.core.materials import Material
 from granular.io.dataset import study_attrs, to_dataset
 from granular.measures import waves
 from granular.numerics.integrate import Record, RunResult, run
@@ -35,7 +36,7 @@ def chain_constants(scene: Scene) -> dict[str, float]:
 
 
 # ----------------------------------------------------------------------------- Fig. 1(b)
-def solitary(cfg: dict) -> xr.Dataset:
+def solitary(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Run the Fig. 1(b) scene and attach the theory it is compared with.
 
     Parameters
@@ -49,7 +50,7 @@ def solitary(cfg: dict) -> xr.Dataset:
         The run (velocity of every particle, force of the probe contacts) with
         attributes ``c`` (Eq. 5), ``a``, and the theory speed for the measured v_m.
     """
-    scene = build_scene(cfg["scene"])
+    scene = build_scene(cfg["scene"], materials)
     res = run(scene.system, scene.duration, scene.record, scene.numerics)
     ds = to_dataset(res, scene.hash, scene.name)
     k = chain_constants(scene)
@@ -77,7 +78,7 @@ def _power_chain(base: dict, n: float, k_n: float, v_i: float, duration: float) 
     return sc
 
 
-def speed_sweep(cfg: dict) -> xr.Dataset:
+def speed_sweep(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """DEM solitary-wave speed and width against Eqs. 9-12, for several n and amplitudes.
 
     The chain's contact is ``F = K_n d^n`` with ``K_n = K_H d_ref^(3/2 - n)``: every
@@ -111,7 +112,7 @@ def speed_sweep(cfg: dict) -> xr.Dataset:
     for i, n in enumerate(exps):
         if not n > 1.0:
             raise SceneError(f"exponents[{i}]", f"must be > 1 for solitary waves, got {n}")
-    hertz = build_scene(base)
+    hertz = build_scene(base, materials)
     k0 = chain_constants(hertz)
     if k0["n"] != 1.5:
         raise SceneError("base.particles[0]", "the base chain must be Hertz spheres")
@@ -129,7 +130,7 @@ def speed_sweep(cfg: dict) -> xr.Dataset:
         for j, v_i in enumerate(vels):
             v_guess = 0.5 * v_i  # v_m is ~0.7 v_i; the lower guess lengthens the run
             travel = (pj + 10) * a / float(theory.solitary_speed(v_guess, c, n))
-            sc = build_scene(_power_chain(base, n, k_n, v_i, fac * travel))
+            sc = build_scene(_power_chain(base, n, k_n, v_i, fac * travel), materials)
             rec = Record(bodies=(pi_, pj), links=(pj,), fields=("velocity",))
             res = run(sc.system, sc.duration, rec, sc.numerics)
             results.append(res)
@@ -189,12 +190,12 @@ def _overshoot(F: np.ndarray, F_f: float) -> float:
     return float(F.max() / F_f - 1.0)
 
 
-def _shock_run(base: dict, eta: float, c_unit: float, probes: tuple[int, int]
-               ) -> tuple[RunResult, str]:
+def _shock_run(base: dict, eta: float, c_unit: float, probes: tuple[int, int],
+               materials: dict[str, Material] | None) -> tuple[RunResult, str]:
     sc = copy.deepcopy(base)
     if eta > 0:
         sc["damping"] = {"dashpot": eta * c_unit}
-    scene = build_scene(sc)
+    scene = build_scene(sc, materials)
     rec = Record(links=probes, bodies=(), fields=("contact_force",))
     return run(scene.system, scene.duration, rec, scene.numerics), scene.hash
 
@@ -207,7 +208,7 @@ def _half_rise(t: np.ndarray, F: np.ndarray, F_f: float) -> float:
     return float(t[k - 1] + (0.5 * F_f - F[k - 1]) * (t[k] - t[k - 1]) / (F[k] - F[k - 1]))
 
 
-def shock(cfg: dict) -> xr.Dataset:
+def shock(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Shock-like waves under a sustained load with the Eq. 14 dissipation.
 
     A piston pushes the chain at constant speed v_p. Behind the front the contacts
@@ -228,7 +229,7 @@ def shock(cfg: dict) -> xr.Dataset:
     base = cfg["base"]
     probe = int(cfg["probe"])
     thr = float(cfg["overshoot_threshold"])
-    scene = build_scene(base)
+    scene = build_scene(base, materials)
     k = chain_constants(scene)
     v_p = float(base["piston"]["velocity"])
     d_f = theory.shock_overlap(v_p, k["K"], k["m"], k["n"])
@@ -246,7 +247,7 @@ def shock(cfg: dict) -> xr.Dataset:
     probes = (int(cfg["probe_upstream"]), probe)
     d_dem = np.full(len(etas), np.nan)
     for i, eta in enumerate(etas):
-        res, h = _shock_run(base, eta, c_unit, probes)
+        res, h = _shock_run(base, eta, c_unit, probes, materials)
         results.append(res)
         hashes.append(h)
         F = res.contact_force[:, 1]
@@ -260,8 +261,8 @@ def shock(cfg: dict) -> xr.Dataset:
     # bisection for the DEM critical eta
     bis = cfg["bisection"]
     lo, hi, tol = float(bis["lo"]), float(bis["hi"]), float(bis["tol"])
-    r_lo, h_lo = _shock_run(base, lo, c_unit, probes)
-    r_hi, h_hi = _shock_run(base, hi, c_unit, probes)
+    r_lo, h_lo = _shock_run(base, lo, c_unit, probes, materials)
+    r_hi, h_hi = _shock_run(base, hi, c_unit, probes, materials)
     if not (_overshoot(r_lo.contact_force[:, 1], F_f) > thr >= _overshoot(
             r_hi.contact_force[:, 1], F_f)):
         raise SceneError("ch1.shock.bisection", f"[{lo}, {hi}] does not bracket the "
@@ -270,7 +271,7 @@ def shock(cfg: dict) -> xr.Dataset:
     hashes += [h_lo, h_hi]
     while hi - lo > tol:
         mid = 0.5 * (lo + hi)
-        r, h = _shock_run(base, mid, c_unit, probes)
+        r, h = _shock_run(base, mid, c_unit, probes, materials)
         results.append(r)
         hashes.append(h)
         if _overshoot(r.contact_force[:, 1], F_f) > thr:

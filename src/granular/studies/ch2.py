@@ -54,8 +54,22 @@ SANDWICH = ("S-W-S", "W-S-W")
 
 
 # ----------------------------------------------------------------------------- helpers
+# key of the merged cfg that carries the caller's material table (see _given)
+_TABLE = "_material_table"
+
+
+def _given(cfg: dict, materials: dict[str, Material] | None) -> dict:
+    """The cfg with the caller's material table attached (None: config/materials.yaml)."""
+    return cfg if materials is None else {**cfg, _TABLE: materials}
+
+
+def _table(cfg: dict) -> dict[str, Material]:
+    """The material table of a (merged) cfg."""
+    return cfg.get(_TABLE) or load_materials()
+
+
 def _materials(cfg: dict) -> tuple[Material, Material]:
-    table = load_materials()
+    table = _table(cfg)
     try:
         return table[cfg["strong"]["material"]], table[cfg["weak"]["material"]]
     except KeyError as exc:
@@ -87,7 +101,7 @@ def particle_of(config: str, x: float, cfg: dict, cover: dict | None = None
     if config in CORE_SHELL:
         cov = thick = None
         if cover:
-            cov = load_materials()[cover["material"]]
+            cov = _table(cfg)[cover["material"]]
             thick = float(cover["thickness"])
         return C.core_shell(by[parts[1]], by[parts[0]], x, a, length, config,
                             "strong_shell" if parts[0] == "S" else "weak_shell",
@@ -195,7 +209,7 @@ def _probe_run(p: C.CompositeCylinder, cfg: dict, extra: tuple[int, ...] = ()
     contacts = list(range(i, j + 1))
     rec = sorted(set(contacts) | set(extra))
     sc = build_scene(_scene(p, cfg, count, float(cfg["striker"]["velocity"]),
-                            _duration(p, cfg, count), record_contacts=rec))
+                            _duration(p, cfg, count), record_contacts=rec), _table(cfg))
     res = run(sc.system, sc.duration, sc.record, sc.numerics)
     return _measure(res, contacts, (i, j), p.diameter, float(cfg["hump_threshold"])), res, \
         sc.hash
@@ -212,7 +226,7 @@ def _attrs_ok(ds: xr.Dataset, results: list[RunResult], hashes: list[str], name:
 
 
 # ----------------------------------------------------------------------------- S and W
-def references(cfg: dict) -> xr.Dataset:
+def references(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Solid steel (S) and solid nylon (W) chains: wave speed by several definitions.
 
     For each solid chain the run is the parametric scene (steel sphere at the chain's
@@ -223,6 +237,7 @@ def references(cfg: dict) -> xr.Dataset:
     (nu = 0 in Eq. 17) and the striker contact (a steel cylinder striker of the same
     mass, Palmgren contact, instead of the sphere).
     """
+    cfg = _given(cfg, materials)
     cfg = _merge(cfg)
     a = float(cfg["a"])
     thr = float(cfg["hump_threshold"])
@@ -251,9 +266,9 @@ def references(cfg: dict) -> xr.Dataset:
                 "E": p.materials[0].E, "rho": p.materials[0].rho, "nu": p.materials[0].nu},
                 "diameter": a, "length": p.length,
                 "mass": 4.0 / 3.0 * math.pi * (float(cfg["striker"]["diameter"]) / 2) ** 3
-                * load_materials()[cfg["striker"]["material"]].rho,
+                * _table(cfg)[cfg["striker"]["material"]].rho,
                 "velocity": float(cfg["striker"]["velocity"])}
-        sc = build_scene(sc_map)
+        sc = build_scene(sc_map, _table(cfg))
         res = run(sc.system, sc.duration, sc.record, sc.numerics)
         results.append(res)
         hashes.append(sc.hash)
@@ -297,7 +312,7 @@ def references(cfg: dict) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- Fig. 6, 53
-def validation(cfg: dict) -> xr.Dataset:
+def validation(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Fig. 6 (b, c) simulation half and Fig. 53: the Table 1 chains at 0.63 m/s.
 
     E_e chains of 14 particles with the PVC cover (config ``cover``: a thin layer between
@@ -306,6 +321,7 @@ def validation(cfg: dict) -> xr.Dataset:
     (``sensors``, contact k between particles k and k+1) are stored; the speed is taken
     between the first two sensors.
     """
+    cfg = _given(cfg, materials)
     cfg = _merge(cfg)
     a = float(cfg["a"])
     thr = float(cfg["hump_threshold"])
@@ -318,7 +334,7 @@ def validation(cfg: dict) -> xr.Dataset:
         count = int(row["count"])
         sc = build_scene(_scene(p, cfg, count, float(cfg["velocity"]),
                                 _duration(p, cfg, count), float(cfg["friction"]),
-                                record_contacts=sensors))
+                                record_contacts=sensors), _table(cfg))
         res = run(sc.system, sc.duration, sc.record, sc.numerics)
         results.append(res)
         hashes.append(sc.hash)
@@ -359,8 +375,9 @@ def validation(cfg: dict) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- Fig. 7
-def maps(cfg: dict) -> xr.Dataset:
+def maps(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Fig. 7 (a, b, d, e): force of every contact against time, F_m and L_s per contact."""
+    cfg = _given(cfg, materials)
     cfg = _merge(cfg)
     a = float(cfg["a"])
     thr = float(cfg["hump_threshold"])
@@ -371,7 +388,7 @@ def maps(cfg: dict) -> xr.Dataset:
     for conf in CORE_SHELL:
         p = particle_of(conf, zeta, cfg)
         sc = build_scene(_scene(p, cfg, count, float(cfg["striker"]["velocity"]),
-                                _duration(p, cfg, count)))
+                                _duration(p, cfg, count)), _table(cfg))
         res = run(sc.system, sc.duration, sc.record, sc.numerics)
         results.append(res)
         hashes.append(sc.hash)
@@ -465,8 +482,9 @@ def _sweep(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Datas
     return ds
 
 
-def core_shell_sweep(cfg: dict) -> xr.Dataset:
+def core_shell_sweep(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Fig. 8(a): speed of S-W and W-S chains against zeta, DEM and Eq. 24, S/W lines."""
+    cfg = _given(cfg, materials)
     ds = _sweep(cfg, CORE_SHELL, "zeta", "ch2 core-shell sweep")
     c = _merge(cfg)
     S, W = _materials(c)
@@ -481,8 +499,9 @@ def core_shell_sweep(cfg: dict) -> xr.Dataset:
     return ds
 
 
-def sandwich_sweep(cfg: dict) -> xr.Dataset:
+def sandwich_sweep(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Fig. 11(a, b): speed of S-W-S and W-S-W chains against zeta*, DEM and Eq. 24."""
+    cfg = _given(cfg, materials)
     return _sweep(cfg, SANDWICH, "zeta_star", "ch2 sandwich sweep")
 
 
@@ -495,7 +514,7 @@ def _layers(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Data
     pi_, pj = (int(x) for x in cfg["probes"])
     thr = float(cfg["hump_threshold"])
     st = cfg["striker"]
-    smat = load_materials()[st["material"]]
+    smat = _table(cfg)[st["material"]]
     nt = int(cfg["samples"])
     nl = 3 if configs == SANDWICH else 2
     D = np.full((2, len(xs), nt, nl), np.nan)
@@ -582,24 +601,27 @@ def _layers(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Data
     return ds
 
 
-def core_shell_layers(cfg: dict) -> xr.Dataset:
+def core_shell_layers(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Figs. 9, 10: core and shell deformation of particle 1 (reduced layer model)."""
+    cfg = _given(cfg, materials)
     return _layers(cfg, CORE_SHELL, "zeta", "ch2 core-shell layers")
 
 
-def sandwich_layers(cfg: dict) -> xr.Dataset:
+def sandwich_layers(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Figs. 12, 13: core, interlayer and shell deformation of particle 1 (reduced model)."""
+    cfg = _given(cfg, materials)
     return _layers(cfg, SANDWICH, "zeta_star", "ch2 sandwich layers")
 
 
 # ----------------------------------------------------------------------------- Fig. 54
-def static(cfg: dict) -> xr.Dataset:
+def static(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Fig. 54 analogue: two W-S particles pressed slowly between a piston and a wall.
 
     The piston moves at ``piston_velocity`` (quasi-static: far below the wave speeds);
     force (contact between the two particles) against piston displacement is fitted
     with ``F = k x^n`` by least squares in log-log over ``fit_range`` [N].
     """
+    cfg = _given(cfg, materials)
     cfg = _merge(cfg)
     p = particle_of(cfg["configuration"], float(cfg["zeta"]), cfg)
     me = p.effective_material()
@@ -614,7 +636,7 @@ def static(cfg: dict) -> xr.Dataset:
         "record": {"particles": [0], "contacts": [1], "series": ["contact_force",
                                                                "displacement"],
                    "interval": float(cfg["duration"]) / 2000.0},
-    })
+    }, _table(cfg))
     res = run(sc.system, sc.duration, sc.record, sc.numerics)
     x = res.displacement[:, 0]
     F = res.contact_force[:, 0]

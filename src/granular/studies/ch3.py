@@ -260,7 +260,7 @@ def _paper_refs(cfg: dict, cases: list[dict], ids: list[str]) -> dict:
     return out
 
 
-def sensor(cfg: dict) -> xr.Dataset:
+def sensor(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """N = 20 chains with sensor particles (Tables 3-5, Figs. 16 and 56).
 
     For every case (material, diameter, striker velocity) the chain of the base scene is
@@ -284,7 +284,7 @@ def sensor(cfg: dict) -> xr.Dataset:
         ``{id, material, diameter, velocity[, paper]}``), optional ``paper_values``
         (see :func:`_paper_refs`; stored as the JSON attribute ``paper_refs``).
     """
-    table = load_materials()
+    table = load_materials() if materials is None else materials
     base = cfg["base"]
     sensors = tuple(int(s) for s in cfg["sensors"])
     if len(sensors) != 2 or sensors[0] >= sensors[1]:
@@ -382,14 +382,15 @@ def sensor(cfg: dict) -> xr.Dataset:
 
 # ----------------------------------------------------------------------------- groups
 def _pair_runs(base: dict, sys_a: tuple[Material, str | dict, float],
-               sys_b: tuple[Material, str | dict, float], v: float, transits: float
+               sys_b: tuple[Material, str | dict, float], v: float, transits: float,
+               table: dict[str, Material] | None = None
                ) -> tuple[RunResult, RunResult, str, str]:
     """Integrate two chains with one common dt and duration (aligned samples)."""
     N = int(base["particles"][0]["count"])
     durs = [transits * (N + 1) * D / float(eq.speed_from_impact(m, v))
             for m, _, D in (sys_a, sys_b)]
     duration = max(durs)
-    scenes = [build_scene(chain_scene(base, spec, D, v, duration)) for _, spec, D in
+    scenes = [build_scene(chain_scene(base, spec, D, v, duration), table) for _, spec, D in
               (sys_a, sys_b)]
     # the same dt for both: with equal beta the two ODEs are then the same discrete
     # map and their solutions agree to round-off (the tests rely on this)
@@ -430,7 +431,7 @@ def equivalence_errors(res_a: RunResult, res_b: RunResult, frac: float
     return full, first
 
 
-def groups(cfg: dict) -> xr.Dataset:
+def groups(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Generalized and restricted groups (Figs. 20, 22, 60; markers of Fig. 18).
 
     Each group is a pair (a, b) of 10-sphere chains with identical strikers at v_i. It
@@ -448,7 +449,7 @@ def groups(cfg: dict) -> xr.Dataset:
         ``samples``, ``unit_time``, ``base`` (scene), ``generalized`` and ``restricted``
         (lists of ``{a: {material, diameter}, b: {material, diameter}}``).
     """
-    table = load_materials()
+    table = load_materials() if materials is None else materials
     base = cfg["base"]
     v = _positive(cfg.get("velocity"), "groups.velocity", "m/s")
     transits = _positive(cfg.get("duration_transits", 2.6), "groups.duration_transits", "-")
@@ -501,7 +502,7 @@ def groups(cfg: dict) -> xr.Dataset:
         D_rule = eq.generalized_diameter(sys[1][0], sys[0][0], sys[0][2])
         for vi, variant in enumerate(variants):
             b = sys[1] if variant == "paper" else (sys[1][0], sys[1][1], D_rule)
-            ra, rb, ha, hb = _pair_runs(base, sys[0], b, v, transits)
+            ra, rb, ha, hb = _pair_runs(base, sys[0], b, v, transits, table)
             results += [ra, rb]
             hashes += [ha, hb]
             err_full[gi, vi], err_first[gi, vi] = equivalence_errors(ra, rb, frac)
@@ -574,7 +575,7 @@ def groups(cfg: dict) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- decay
-def decay(cfg: dict) -> xr.Dataset:
+def decay(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """App. E: a gap and guide friction against the ideal chain (Figs. 57, 59).
 
     Three runs of the base scene with one common time step: ``ideal``, ``gap`` (the
@@ -599,7 +600,7 @@ def decay(cfg: dict) -> xr.Dataset:
         sc = copy.deepcopy(base)
         sc.update(extra)
         try:
-            scenes[name] = build_scene(sc)
+            scenes[name] = build_scene(sc, materials)
         except SceneError as exc:
             raise SceneError(f"decay.{name}.{exc.key}", exc.message) from None
     N = scenes["ideal"].n_particles

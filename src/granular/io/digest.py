@@ -1,0 +1,146 @@
+"""Digests of the package code a pipeline rule runs, for Snakemake ``params``.
+
+Snakemake reruns a job when its params change. A rule that runs a package function
+carries :func:`code_digest` of that function's module and of everything the module
+imports from the package, transitively; so editing ``figures/ch2.py`` reruns the jobs
+that run Chapter 2's renderers and nothing else, and editing the kernel reruns every
+study (each study module imports the integrator, which imports the kernel).
+
+Imports are found by parsing the source (:mod:`ast`), never by importing it, so a
+digest is cheap enough to compute for every rule when the workflow is parsed. Both
+``import granular.x`` / ``from granular.x import y`` and relative imports are
+followed, including imports inside functions (deferred imports run the same code).
+The parent packages' ``__init__`` modules are part of a module's closure, as Python
+executes them on import.
+"""
+
+from __future__ import annotations
+
+import ast
+import hashlib
+from functools import lru_cache
+from pathlib import Path
+
+__all__ = ["PACKAGE", "code_digest", "module_closure", "module_file"]
+
+PACKAGE = "granular"
+_ROOT = Path(__file__).resolve().parents[1]  # .../src/granular
+
+
+def module_file(name: str, root: Path = _ROOT) -> Path | None:
+    """Source file of a package module, or None when ``name`` is not a module of it.
+
+    Parameters
+    ----------
+    name : str
+        Dotted module name, e.g. ``granular.studies.ch1``.
+    root : Path
+        Directory of the package (``.../granular``).
+    """
+    parts = name.split(".")
+    if parts[0] != PACKAGE:
+        return None
+    base = root.joinpath(*parts[1:])
+    for cand in (base.with_suffix(".py"), base / "__init__.py"):
+        if cand.is_file():
+            return cand
+    return None
+
+
+def _parents(name: str) -> list[str]:
+    parts = name.split(".")
+    return [".".join(parts[:i]) for i in range(1, len(parts))]
+
+
+def _imports(path: Path, name: str) -> frozenset[str]:
+    """Package modules named by the import statements of one source file."""
+    st = path.stat()
+    return _parse_imports(str(path), name, st.st_mtime_ns, st.st_size)
+
+
+@lru_cache(maxsize=1024)
+def _parse_imports(path_str: str, name: str, _mtime: int, _size: int) -> frozenset[str]:
+    # cached per file version: a workflow asks for the same modules many times
+    path = Path(path_str)
+    tree = ast.parse(path.read_text(), filename=path_str)
+    is_pkg = path.name == "__init__.py"
+    here = name.split(".") if is_pkg else name.split(".")[:-1]
+    found: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                keep = len(here) - (node.level - 1)
+                if keep <= 0:
+                    continue
+                base = ".".join(here[:keep] + ([node.module] if node.module else []))
+            else:
+                base = node.module or ""
+            found.add(base)
+            # ``from pkg import sub`` names a submodule when pkg/sub exists
+            found.update(f"{base}.{a.name}" for a in node.names if a.name != "*")
+    return frozenset(m for m in found if m.split(".")[0] == PACKAGE)
+
+
+def _closure(names: tuple[str, ...], root: Path) -> tuple[tuple[str, str], ...]:
+    seen: dict[str, Path] = {}
+    todo = list(names)
+    while todo:
+        mod = todo.pop()
+        if mod in seen:
+            continue
+        path = module_file(mod, root)
+        if path is None:
+            continue  # an attribute (function, class), not a module
+        seen[mod] = path
+        todo.extend(_parents(mod))
+        todo.extend(_imports(path, mod))
+    return tuple(sorted((m, str(p)) for m, p in seen.items()))
+
+
+def module_closure(*modules: str, scripts: tuple[str | Path, ...] = (),
+                   root: Path = _ROOT) -> dict[str, Path]:
+    """Every package module that running ``modules`` (and ``scripts``) executes.
+
+    Parameters
+    ----------
+    *modules : str
+        Dotted module names, or ``module:function`` (the function part is ignored).
+    scripts : tuple of str or Path
+        Files outside the package (e.g. the workflow's glue scripts) whose package
+        imports are followed too; the scripts themselves are not part of the result.
+    root : Path
+        Directory of the package.
+
+    Returns
+    -------
+    dict of str to Path
+        Module name -> source file, sorted by name.
+
+    Raises
+    ------
+    ValueError
+        A named module is not part of the package.
+    """
+    names = [m.split(":")[0] for m in modules]
+    for m in names:
+        if module_file(m, root) is None:
+            raise ValueError(f"{m!r} is not a module of the {PACKAGE} package under {root}")
+    for s in scripts:
+        names.extend(sorted(_imports(Path(s), "__script__")))
+    return {m: Path(p) for m, p in _closure(tuple(sorted(set(names))), root)}
+
+
+def code_digest(*modules: str, scripts: tuple[str | Path, ...] = (),
+                root: Path = _ROOT) -> str:
+    """SHA-256 (first 16 hex digits) of the source of :func:`module_closure`.
+
+    The digest covers module names and file contents (not paths or times), so it is
+    the same in every clone of one commit and changes with any edit of a module the
+    rule runs, comments included.
+    """
+    h = hashlib.sha256()
+    for name, path in module_closure(*modules, scripts=scripts, root=root).items():
+        h.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()[:16]
