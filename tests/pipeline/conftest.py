@@ -1,0 +1,65 @@
+"""One run of the CI configuration (every chapter, reduced sweeps) in a scratch copy of
+the repository, shared by the pipeline tests of this folder that only read it; tests
+that edit files work on copies of it (:func:`clone_run`)."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.regression import gate
+
+REPO = gate.REPO
+ARTIFACTS = REPO / "test-artifacts"
+
+
+def smk(workdir: Path, *args: str, check: bool = True, src: Path | None = None,
+        ci: bool = True, timeout: float = 900) -> subprocess.CompletedProcess:
+    """Run snakemake in ``workdir`` (with the CI configuration unless ``ci`` is False),
+    the package imported from ``src`` (default: this repository's)."""
+    cmd = [sys.executable, "-m", "snakemake", *args]
+    if ci:
+        cmd += ["--configfile", *[str(c.relative_to(REPO)) for c in gate.CI_CONFIGS]]
+    r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
+                       env=gate.pipeline_env(src or REPO / "src"))
+    if check and r.returncode != 0:
+        raise AssertionError(" ".join(cmd) + "\n" + r.stdout[-4000:] + r.stderr[-4000:])
+    return r
+
+
+def dry_jobs(workdir: Path, *targets: str, src: Path | None = None) -> dict[str, int]:
+    """Job counts per rule of a dry run ('Job stats' table; empty: nothing to do)."""
+    r = smk(workdir, *targets, "-n", "--cores", "2", src=src)
+    text = r.stdout + r.stderr
+    if "Nothing to be done" in text:
+        return {}
+    m = re.search(r"Job stats:\n(.*?)\n\s*total", text, re.S)
+    assert m, text[-3000:]
+    rows = [ln.split() for ln in m.group(1).splitlines()[2:]]
+    return {row[0]: int(row[1]) for row in rows if len(row) == 2}
+
+
+def clone_run(run_dir: Path, dest: Path) -> Path:
+    """A copy of a finished run (files, results and Snakemake's metadata)."""
+    shutil.copytree(run_dir, dest, symlinks=True)
+    return dest
+
+
+@pytest.fixture(scope="session")
+def ci_run(tmp_path_factory) -> Path:
+    """The CI configuration built once from a clean scratch copy; its wall time is
+    written to test-artifacts/ci_pipeline_time.txt."""
+    work = gate.scratch_copy(tmp_path_factory.mktemp("ci_run"))
+    t0 = time.perf_counter()
+    smk(work, "--cores", "2")
+    elapsed = time.perf_counter() - t0
+    ARTIFACTS.mkdir(exist_ok=True)
+    (ARTIFACTS / "ci_pipeline_time.txt").write_text(
+        f"CI configuration, every chapter, from clean, --cores 2: {elapsed:.1f} s\n")
+    return work

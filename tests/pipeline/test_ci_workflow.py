@@ -1,0 +1,199 @@
+"""The workflow on its CI configuration: lint, the regression gate, what reruns after an
+edit (config, material, dissertation number, package code), reproducibility.
+
+Every test works in a scratch copy (the session's CI run, or a copy of it when it
+edits files); the repository itself is never touched.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from granular.io.digest import code_digest, module_closure
+from granular.studies import ch3
+from tests.regression import gate
+
+from .conftest import REPO, clone_run, dry_jobs, smk
+
+STUDY_RULES = {"ch1_study": 3, "ch2_study": 8, "ch3_study": 3}
+
+
+def test_every_chapter_ran_and_a_second_run_has_nothing_to_do(ci_run):
+    for rel in ("results/ch1/values.yaml", "results/ch2/values.yaml",
+                "results/ch3/values.yaml", "results/tables/paper_vs_pipeline.csv",
+                "results/figures/ch2/fig54.png", "results/figures/ch3/fig60.pdf",
+                "results/report/numerics.html", "results/report/inventory.html"):
+        assert (ci_run / rel).stat().st_size > 0, rel
+    assert dry_jobs(ci_run) == {}
+
+
+def test_lint_reports_nothing(ci_run):
+    r = smk(ci_run, "--lint", ci=False)
+    out = r.stdout + r.stderr
+    assert "Lints for" not in out, out
+    assert "Congratulations, your workflow is in a good condition!" in out
+
+
+def test_regression_gate_passes(ci_run):
+    gate.check(ci_run / "results")
+
+
+def test_gate_table_names_what_moved():
+    golden = {"a": 1.0, "b": 2.0, "c": float("nan"), "d": 5.0}
+    new = {"a": 1.0 + 5e-7, "b": 2.02, "c": float("nan"), "e": 1.0}
+    rows = gate.compare(new, golden)
+    assert [r[0] for r in rows] == ["b", "d", "e"]
+    text = gate.table(rows)
+    assert "+1.000e-02" in text and "lost" in text and "added" in text
+
+
+def _set_modulus(workdir: Path, name: str, factor: float) -> float:
+    path = workdir / "config" / "materials.yaml"
+    old = float(yaml.safe_load(path.read_text())[name]["E"])
+    text = path.read_text()
+    lines = text.splitlines(keepends=True)
+    # the E line of that material's block (the file keeps one key per line)
+    start = next(i for i, ln in enumerate(lines) if ln.startswith(f"{name}:"))
+    k = next(i for i in range(start + 1, len(lines)) if lines[i].lstrip().startswith("E:"))
+    indent = lines[k][: len(lines[k]) - len(lines[k].lstrip())]
+    lines[k] = f"{indent}E: {old * factor!r}\n"
+    path.write_text("".join(lines))
+    assert yaml.safe_load(path.read_text())[name]["E"] == old * factor
+    return old
+
+
+def test_one_percent_modulus_change_fails_the_gate_with_a_table(ci_run, tmp_path):
+    work = clone_run(ci_run, tmp_path / "perturbed")
+    _set_modulus(work, "pvc_ch2", 1.01)
+    # only the study that uses the material and what reads it rerun
+    jobs = dry_jobs(work)
+    assert jobs.get("ch2_study") == 1 and "ch1_study" not in jobs and "ch3_study" not in jobs
+    smk(work, "--cores", "2")
+    with pytest.raises(AssertionError) as info:
+        gate.check(work / "results")
+    msg = str(info.value)
+    assert "regression gate:" in msg and "rel. change" in msg
+    assert "ch2/validation:V" in msg          # the Fig. 6 speeds moved
+    assert "ch1/" not in msg and "ch3/" not in msg
+
+
+def _edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    assert old in text, (path, old)
+    path.write_text(text.replace(old, new, 1))
+
+
+def test_editing_a_dissertation_number_reruns_no_simulation(ci_run, tmp_path):
+    work = clone_run(ci_run, tmp_path / "paper_edit")
+    _edit(work / "config" / "paper_values.yaml", "value: 521.25", "value: 522.5")
+    jobs = dry_jobs(work)
+    assert not any(rule.endswith("_study") for rule in jobs), jobs
+    assert jobs.get("ch3_table") == 3 and jobs.get("paper_vs_pipeline") == 1, jobs
+    smk(work, "--cores", "2")
+    t3 = (work / "results" / "tables" / "ch3" / "table3.csv").read_text()
+    assert "522.5" in t3
+
+
+@pytest.fixture(scope="module")
+def code_run(ci_run, tmp_path_factory) -> Path:
+    """A copy of the CI run whose package is imported from the copy's own src/."""
+    work = clone_run(ci_run, tmp_path_factory.mktemp("code") / "run")
+    assert (work / "src" / "granular" / "numerics" / "kernel.py").is_file()
+    return work
+
+
+def test_code_digests_do_not_depend_on_the_checkout(code_run):
+    # same code at another path: nothing to do
+    assert dry_jobs(code_run, src=code_run / "src") == {}
+
+
+def test_editing_a_figure_module_reruns_only_its_figures(code_run):
+    path = code_run / "src" / "granular" / "figures" / "ch2.py"
+    text = path.read_text()
+    try:
+        path.write_text(text + "\n# an edit\n")
+        jobs = dry_jobs(code_run, src=code_run / "src")
+    finally:
+        path.write_text(text)
+    assert jobs["ch2_figure"] == 10 and jobs["ch2_values"] == 1, jobs
+    assert jobs["ch2_table1"] == 1 and jobs["ch2_table_speed_definitions"] == 1, jobs
+    assert not any(r.endswith("_study") or r.startswith(("ch1_", "ch3_")) for r in jobs), jobs
+
+
+def test_editing_the_kernel_reruns_every_study(code_run):
+    path = code_run / "src" / "granular" / "numerics" / "kernel.py"
+    text = path.read_text()
+    try:
+        path.write_text(text + "\n# an edit\n")
+        jobs = dry_jobs(code_run, src=code_run / "src")
+    finally:
+        path.write_text(text)
+    assert {r: jobs.get(r) for r in STUDY_RULES} == STUDY_RULES, jobs
+
+
+def test_digest_follows_imports_transitively():
+    studies = module_closure("granular.studies.ch1:solitary")
+    assert {"granular.numerics.kernel", "granular.scene.build", "granular"} <= set(studies)
+    figs = module_closure("granular.figures.ch2")
+    assert "granular.numerics.kernel" not in figs
+    assert code_digest("granular.figures.ch2") != code_digest("granular.figures.ch3")
+    with pytest.raises(ValueError, match="not a module"):
+        code_digest("granular.no_such_module")
+
+
+def test_digest_changes_with_an_edit(tmp_path):
+    root = tmp_path / "granular"
+    shutil.copytree(REPO / "src" / "granular", root,
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    before = code_digest("granular.studies.ch1", root=root)
+    kernel = root / "numerics" / "kernel.py"
+    kernel.write_text(kernel.read_text() + "\n# an edit\n")
+    assert code_digest("granular.studies.ch1", root=root) != before
+    assert code_digest("granular.figures.ch1", root=root) == code_digest("granular.figures.ch1")
+
+
+def _deep_merge(base: dict, over: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(
+            out.get(k), dict) else copy.deepcopy(v)
+    return out
+
+
+def test_materials_through_params_give_the_numbers_of_the_default_table(ci_run):
+    # the pipeline passes the study its materials; a direct call reads materials.yaml
+    full = yaml.safe_load((REPO / "config" / "ch3.yaml").read_text())["ch3"]["decay"]
+    ci = yaml.safe_load((REPO / ".test" / "config" / "ch3.yaml").read_text())["ch3"]["decay"]
+    direct = ch3.decay(_deep_merge(full, ci))
+    with xr.open_dataset(ci_run / "results" / "ch3" / "decay.nc") as piped:
+        for name, var in direct.data_vars.items():
+            np.testing.assert_array_equal(piped[name].values, var.values, err_msg=name)
+    rules = (REPO / "workflow" / "rules" / "common.smk").read_text()
+    assert "os.environ" not in rules and "GRANULAR_MATERIALS" not in rules
+
+
+def test_two_clean_runs_give_bitwise_identical_data(ci_run, tmp_path):
+    work = gate.scratch_copy(tmp_path / "second")
+    datasets = sorted(p.relative_to(ci_run) for p in (ci_run / "results").glob("ch*/*.nc"))
+    assert len(datasets) == 14
+    smk(work, *map(str, datasets), "--cores", "2")
+    for rel in datasets:
+        with xr.open_dataset(ci_run / rel) as a, xr.open_dataset(work / rel) as b:
+            assert sorted(a.data_vars) == sorted(b.data_vars), rel
+            for name in a.data_vars:
+                va, vb = a[name].values, b[name].values
+                assert va.dtype == vb.dtype and va.shape == vb.shape, (rel, name)
+                assert va.tobytes() == vb.tobytes(), (rel, name)
+            for key in ("git_commit", "config_digest", "code_digest", "version_numpy",
+                        "version_numba", "version_scipy", "version_snakemake"):
+                assert a.attrs[key] == b.attrs[key] and a.attrs[key], (rel, key)
+    attrs = json.dumps({k: str(v) for k, v in a.attrs.items()})
+    assert "version_numba" in attrs

@@ -1,0 +1,212 @@
+"""Regression gate of the CI configuration: every pipeline number against its golden.
+
+The CI configuration (``.test/config/*.yaml``) runs every chapter's rules on reduced
+sweeps. This gate collects from its ``results/``
+
+* every number of the paper-vs-pipeline join (each chapter's ``values.yaml``, at full
+  precision: the CSV keeps six digits), under ``paper/<id>``;
+* the golden observables: every numeric data variable of every study dataset with at
+  most :data:`MAX_ELEMENTS` elements (speeds, peaks, errors, fits; not time series),
+  under ``<chapter>/<study>:<variable>[<index>]``;
+
+and compares them with ``tests/regression/golden/pipeline_ci.json``: equal within
+:data:`RTOL` relative (NaN equals NaN), no key added or lost. A failure prints a table
+of what moved.
+
+Update the goldens after an intended change (one command; review ``git diff``)::
+
+    python tests/regression/gate.py --update
+
+which runs the CI configuration in a scratch copy of the repository, rewrites the
+golden file (one key per line, sorted, so the diff reads key by key) and prints the
+table of what changed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+import yaml
+
+REPO = Path(__file__).resolve().parents[2]
+GOLDEN = Path(__file__).resolve().parent / "golden" / "pipeline_ci.json"
+CI_CONFIGS = sorted((REPO / ".test" / "config").glob("*.yaml"))
+RTOL = 1e-6
+MAX_ELEMENTS = 64
+
+
+# ----------------------------------------------------------------------------- collect
+def _flat(name: str, values: np.ndarray) -> dict[str, float]:
+    a = np.asarray(values, dtype=float)
+    if a.ndim == 0:
+        return {name: float(a)}
+    return {f"{name}[{','.join(map(str, idx))}]": float(a[idx]) for idx in np.ndindex(a.shape)}
+
+
+def collect(results: Path) -> dict[str, float]:
+    """Every gated number of one pipeline run's ``results/`` folder."""
+    out: dict[str, float] = {}
+    for vf in sorted(results.glob("ch*/values.yaml")):
+        for pid, entry in (yaml.safe_load(vf.read_text()) or {}).items():
+            v = entry.get("value")
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                out[f"paper/{pid}"] = float(v)
+    for nc in sorted(results.glob("ch*/*.nc")):
+        with xr.open_dataset(nc) as ds:
+            for name, var in sorted(ds.data_vars.items()):
+                if var.size <= MAX_ELEMENTS and np.issubdtype(var.dtype, np.number):
+                    out.update(_flat(f"{nc.parent.name}/{nc.stem}:{name}", var.values))
+    return out
+
+
+# ----------------------------------------------------------------------------- compare
+def _same(new: float, old: float, rtol: float) -> bool:
+    if math.isnan(new) or math.isnan(old):
+        return math.isnan(new) and math.isnan(old)
+    return abs(new - old) <= rtol * max(abs(old), abs(new)) or new == old
+
+
+def compare(new: dict[str, float], golden: dict[str, float], rtol: float = RTOL
+            ) -> list[tuple[str, float | None, float | None, float | None]]:
+    """Rows ``(key, golden, new, relative change)`` of every number that moved.
+
+    A key only in ``golden`` has ``new`` None (lost), one only in ``new`` has
+    ``golden`` None (added); the relative change is ``new / golden - 1`` where both
+    are finite and the golden is not zero.
+    """
+    rows = []
+    for key in sorted(set(new) | set(golden)):
+        g, n = golden.get(key), new.get(key)
+        if g is not None and n is not None and _same(n, g, rtol):
+            continue
+        rel = None
+        if g is not None and n is not None and g != 0 and math.isfinite(g) and math.isfinite(n):
+            rel = n / g - 1.0
+        rows.append((key, g, n, rel))
+    return rows
+
+
+def table(rows: list[tuple[str, float | None, float | None, float | None]],
+          limit: int = 60) -> str:
+    """The rows of :func:`compare` as a fixed-width text table (at most ``limit``)."""
+    def f(x: float | None) -> str:
+        return "-" if x is None else f"{x:.10g}"
+
+    width = max([len("quantity")] + [len(r[0]) for r in rows[:limit]])
+    lines = [f"{'quantity':<{width}}  {'golden':>18}  {'now':>18}  {'rel. change':>12}",
+             "-" * (width + 54)]
+    for key, g, n, rel in rows[:limit]:
+        r = "lost" if n is None else "added" if g is None else (
+            "-" if rel is None else f"{rel:+.3e}")
+        lines.append(f"{key:<{width}}  {f(g):>18}  {f(n):>18}  {r:>12}")
+    if len(rows) > limit:
+        lines.append(f"... and {len(rows) - limit} more")
+    return "\n".join(lines)
+
+
+def check(results: Path, golden_path: Path = GOLDEN, rtol: float = RTOL) -> None:
+    """Raise AssertionError with the table of :func:`compare` if anything moved."""
+    new = collect(results)
+    if not new:
+        raise AssertionError(f"no gated numbers under {results}: did the pipeline run?")
+    golden = json.loads(golden_path.read_text())
+    rows = compare(new, golden, rtol)
+    if rows:
+        raise AssertionError(
+            f"regression gate: {len(rows)} of {len(golden)} golden numbers moved beyond "
+            f"{rtol:g} relative ({golden_path.name}; after an intended change run "
+            f"`python tests/regression/gate.py --update` and review the diff)\n"
+            + table(rows))
+
+
+def write_golden(values: dict[str, float], path: Path = GOLDEN) -> None:
+    """Write the goldens, one key per line, sorted (NaN as JSON NaN)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(dict(sorted(values.items())), indent=1) + "\n")
+
+
+# ----------------------------------------------------------------------------- run
+def scratch_copy(dest: Path, repo: Path = REPO) -> Path:
+    """Copy the repository's tracked and untracked-but-not-ignored files to ``dest``
+    (no ``results/``, no ``.snakemake/``)."""
+    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=repo,
+                           capture_output=True, text=True, check=True).stdout.split()
+    for rel in files:
+        src = repo / rel
+        if rel.startswith(("results/", ".snakemake/")) or not src.is_file():
+            continue
+        dst = dest / rel
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(src, dst)
+    return dest
+
+
+def ci_command(*targets: str, cores: int = 2) -> list[str]:
+    """The snakemake command line of the CI configuration."""
+    cmd = [sys.executable, "-m", "snakemake", *targets, "--cores", str(cores)]
+    if CI_CONFIGS:
+        cmd += ["--configfile", *[str(c.relative_to(REPO)) for c in CI_CONFIGS]]
+    return cmd
+
+
+def pipeline_env(src: Path = REPO / "src") -> dict[str, str]:
+    """Environment of a pipeline subprocess: the package from ``src``, headless plots."""
+    env = dict(os.environ, MPLBACKEND="Agg")
+    env["PYTHONPATH"] = os.pathsep.join([str(src), *filter(None, [env.get("PYTHONPATH")])])
+    return env
+
+
+def run_ci(workdir: Path, *targets: str, timeout: float = 900) -> subprocess.CompletedProcess:
+    """Run the CI configuration in ``workdir``; raise with the log tail on failure."""
+    r = subprocess.run(ci_command(*targets), cwd=workdir, capture_output=True, text=True,
+                       timeout=timeout, env=pipeline_env())
+    if r.returncode != 0:
+        raise RuntimeError("CI pipeline failed:\n" + r.stdout[-3000:] + r.stderr[-3000:])
+    return r
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--update", action="store_true",
+                    help="rewrite tests/regression/golden/pipeline_ci.json")
+    ap.add_argument("--results", type=Path,
+                    help="check an existing results/ folder of a CI-configuration run "
+                         "instead of running it")
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory(prefix="granular-gate-") as tmp:
+        if args.results:
+            results = args.results
+        else:
+            work = scratch_copy(Path(tmp))
+            run_ci(work)
+            results = work / "results"
+        new = collect(results)
+        if args.update:
+            old = json.loads(GOLDEN.read_text()) if GOLDEN.exists() else {}
+            rows = compare(new, old)
+            write_golden(new)
+            print(f"wrote {GOLDEN} ({len(new)} numbers, {len(rows)} changed)")
+            if rows:
+                print(table(rows, limit=10**6))
+            return 0
+        try:
+            check(results)
+        except AssertionError as exc:
+            print(exc)
+            return 1
+        print(f"regression gate: all {len(new)} numbers within {RTOL:g} of the goldens")
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
