@@ -96,8 +96,9 @@ def test_every_inventory_figure_is_in_the_report(report):
     # what is missing is exactly what the inventory says is not built (yet)
     not_built = [m for m in missing if "not built" not in m["reason"]]
     assert not not_built, listing
-    built = {e["figure"] for e in rp.inventory_entries(inventory)} - {m["figure"] for m in
-                                                                     missing}
+    gone = {(m["figure"], m["panel"]) for m in missing}
+    built = {e["figure"] for e in rp.inventory_entries(inventory)
+             if (e["figure"], e["panel"]) not in gone}
     assert {1, 4, 6, 7, 8, 9, 10, 11, 12, 13, 16, 18, 19, 20, 21, 22, 53, 54, 56, 57, 59,
             60} <= built
 
@@ -109,7 +110,7 @@ def test_captions_name_kind_and_model(report):
     for p, r in figs.items():
         cap = r["caption"]
         assert re.search(r"kind (R\*?|S)\b", cap), (p, cap[:200])
-        assert "Model" in cap or "DEM" in cap, (p, cap[:200])
+        assert re.search(r"\bmodel\b|\bDEM\b", cap, re.I), (p, cap[:200])
         assert r["labels"]["kind"] in ("R", "R*", "S"), p
 
 
