@@ -197,3 +197,12 @@ def test_two_clean_runs_give_bitwise_identical_data(ci_run, tmp_path):
                 assert a.attrs[key] == b.attrs[key] and a.attrs[key], (rel, key)
     attrs = json.dumps({k: str(v) for k, v in a.attrs.items()})
     assert "version_numba" in attrs
+
+
+def test_study_logs_report_progress(ci_run):
+    log = (ci_run / "results" / "logs" / "ch2_core_shell_sweep.log").read_text()
+    for conf in ("S-W", "W-S"):
+        assert f"ch2 core-shell sweep {conf}: 3/3 (100 %), elapsed" in log, log[-2000:]
+    assert "ETA" in log and "runs in" in log
+    log3 = (ci_run / "results" / "logs" / "ch3_groups.log").read_text()
+    assert "ch3 equivalent groups: 8/8 (100 %)" in log3

@@ -7,6 +7,7 @@ inputs are all in its params: nothing reaches it through the environment.
 
 import importlib
 import logging
+import time
 
 from granular.core.materials import Material
 from granular.io.dataset import write_netcdf
@@ -14,6 +15,7 @@ from granular.io.provenance import job_provenance
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
                     format="%(asctime)s %(message)s")
+t0 = time.perf_counter()
 module, func = snakemake.params.func.split(":")
 table = {name: Material(name, float(m["E"]), float(m["rho"]), float(m["nu"]))
          for name, m in snakemake.params.materials.items()}
@@ -22,5 +24,8 @@ ds = getattr(importlib.import_module(module), func)(snakemake.params.cfg, materi
 ds.attrs.update(job_provenance(snakemake.params.cfg, snakemake.params.materials,
                                snakemake.params.code))
 write_netcdf(ds, snakemake.output[0])
-logging.info("%s: energy error %.2e, stability margin %.0f", snakemake.output[0],
-             ds.attrs["energy_error"], ds.attrs["stability_margin"])
+summary = (f"{snakemake.output[0]}: {int(ds.attrs.get('n_runs', 1))} runs in "
+           f"{time.perf_counter() - t0:.1f} s, energy error {ds.attrs['energy_error']:.2e}, "
+           f"stability margin {ds.attrs['stability_margin']:.0f}")
+logging.info(summary)
+print(summary, flush=True)  # one line per job on the terminal

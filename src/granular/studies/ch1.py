@@ -19,6 +19,7 @@ import xarray as xr
 from granular.core.errors import SceneError
 from granular.core.materials import Material
 from granular.io.dataset import study_attrs, to_dataset
+from granular.io.progress import Progress, progress
 from granular.measures import waves
 from granular.numerics.integrate import Record, RunResult, run
 from granular.physics import theory
@@ -123,6 +124,7 @@ def speed_sweep(cfg: dict, materials: dict[str, Material] | None = None) -> xr.D
         "fwhm_theory", "energy_error", "stability_margin", "dt", "K_n")}
     results: list[RunResult] = []
     hashes: list[str] = []
+    prog = Progress(len(exps) * len(vels), "ch1 speed sweep")
     for i, n in enumerate(exps):
         k_n = k0["K"] * d_ref ** (1.5 - n)
         c = theory.chain_c(k_n, a, m, n)
@@ -135,6 +137,7 @@ def speed_sweep(cfg: dict, materials: dict[str, Material] | None = None) -> xr.D
             res = run(sc.system, sc.duration, rec, sc.numerics)
             results.append(res)
             hashes.append(sc.hash)
+            prog.step(f"n = {n:g}, v_i = {v_i:g} m/s")
             t_i, t_j = res.peak_velocity_time
             V = waves.speed_from_peaks(t_i, t_j, (pj - pi_) * a)
             vm = float(res.peak_velocity[1])
@@ -246,7 +249,7 @@ def shock(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset
     results, hashes = [], []
     probes = (int(cfg["probe_upstream"]), probe)
     d_dem = np.full(len(etas), np.nan)
-    for i, eta in enumerate(etas):
+    for i, eta in enumerate(progress(etas, "ch1 shock etas")):
         res, h = _shock_run(base, eta, c_unit, probes, materials)
         results.append(res)
         hashes.append(h)

@@ -39,6 +39,7 @@ import xarray as xr
 from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials
 from granular.io.dataset import study_attrs
+from granular.io.progress import progress
 from granular.measures import waves
 from granular.numerics.integrate import Numerics, Record, RunResult, run
 from granular.physics import composite as C
@@ -445,7 +446,7 @@ def _sweep(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Datas
                                                       "E_e", "m_t")}
     results, hashes = [], []
     for ci, conf in enumerate(configs):
-        for k, x in enumerate(xs):
+        for k, x in enumerate(progress(xs, f"{name} {conf}")):
             p = particle_of(conf, x, cfg)
             m, res, h = _probe_run(p, cfg)
             results.append(res)
@@ -530,7 +531,7 @@ def _layers(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Data
     Dstr = np.full((2, len(xs)), np.nan)
     results, hashes = [], []
     for ci, conf in enumerate(configs):
-        for k, x in enumerate(xs):
+        for k, x in enumerate(progress(xs, f"{name} {conf}")):
             p = particle_of(conf, x, cfg)
             m, res, h = _probe_run(p, cfg, extra=(1,))
             results.append(res)

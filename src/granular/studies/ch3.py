@@ -36,6 +36,7 @@ import xarray as xr
 from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials, resolve_material
 from granular.io.dataset import study_attrs
+from granular.io.progress import progress
 from granular.measures import waves
 from granular.numerics.integrate import Numerics, Record, RunResult, choose_dt, run
 from granular.physics import equivalence as eq
@@ -299,7 +300,7 @@ def sensor(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Datase
     if len(set(ids)) != len(ids):
         raise SceneError("sensor.cases", f"case ids must be unique, got {ids}")
     outs, results, hashes = [], [], []
-    for i, case in enumerate(cases):
+    for i, case in enumerate(progress(cases, "ch3 sensor cases")):
         o, res, h = _sensor_case(base, case, f"sensor.cases[{i}]", sensors, table,
                                  transits, frac)
         idx = _decimate(res.time.size, nsamp)
@@ -485,7 +486,7 @@ def groups(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Datase
     mats: list[list[str]] = []
     results, hashes = [], []
     fwhm_ratio = theory.crossing_width_over_support(1.5, 0.5)
-    for gi, (gid, kind, g) in enumerate(entries):
+    for gi, (gid, kind, g) in enumerate(progress(entries, "ch3 equivalent groups")):
         key = f"groups.{kind}[{int(gid[1:]) - 1}]"
         if not isinstance(g, dict) or set(g) != {"a", "b"}:
             raise SceneError(key, "must be a mapping with keys a and b")
