@@ -115,27 +115,26 @@ def test_code_digests_do_not_depend_on_the_checkout(code_run):
     assert dry_jobs(code_run, src=code_run / "src") == {}
 
 
-def test_editing_a_figure_module_reruns_only_its_figures(code_run):
-    path = code_run / "src" / "granular" / "figures" / "ch2.py"
+def _jobs_after_edit(code_run: Path, module: str) -> dict[str, int]:
+    """Dry-run job counts after appending a comment to one package module."""
+    path = code_run / "src" / "granular" / module
     text = path.read_text()
     try:
         path.write_text(text + "\n# an edit\n")
-        jobs = dry_jobs(code_run, src=code_run / "src")
+        return dry_jobs(code_run, src=code_run / "src")
     finally:
         path.write_text(text)
+
+
+def test_editing_a_figure_module_reruns_only_its_figures(code_run):
+    jobs = _jobs_after_edit(code_run, "figures/ch2.py")
     assert jobs["ch2_figure"] == 10 and jobs["ch2_values"] == 1, jobs
     assert jobs["ch2_table1"] == 1 and jobs["ch2_table_speed_definitions"] == 1, jobs
     assert not any(r.endswith("_study") or r.startswith(("ch1_", "ch3_")) for r in jobs), jobs
 
 
 def test_editing_the_kernel_reruns_every_study(code_run):
-    path = code_run / "src" / "granular" / "numerics" / "kernel.py"
-    text = path.read_text()
-    try:
-        path.write_text(text + "\n# an edit\n")
-        jobs = dry_jobs(code_run, src=code_run / "src")
-    finally:
-        path.write_text(text)
+    jobs = _jobs_after_edit(code_run, "numerics/kernel.py")
     assert {r: jobs.get(r) for r in STUDY_RULES} == STUDY_RULES, jobs
 
 
