@@ -44,7 +44,7 @@ def test_ch3_on_slurm_matches_the_local_run(ci_run, cluster, tmp_path):
     env = dict(gate.pipeline_env(), SLURM_CONF=cluster.env["SLURM_CONF"])
     cmd = [sys.executable, "-m", "snakemake", "ch3", "--profile", PROFILE,
            "--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks",
-           "5", "--slurm-no-account", "--configfile",
+           "5", "--slurm-no-account", "--slurm-keep-successful-logs", "--configfile",
            *[str(c.relative_to(gate.REPO)) for c in gate.CI_CONFIGS]]
     r = subprocess.run(cmd, cwd=work, capture_output=True, text=True, env=env, timeout=1200)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:] + cluster.logs()
