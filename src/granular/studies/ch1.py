@@ -6,6 +6,10 @@
 * :func:`shock` - a chain pushed by a piston at constant speed, with the dissipative
   term of Eq. 14 (alpha = 1): oscillatory below and monotonic above a critical
   viscosity (Fig. 4(a)).
+
+Every study function takes ``(cfg, materials=None)``: ``materials`` (name -> Material)
+is the table the scenes' material names resolve in; the pipeline passes the constants
+of the rule's params, a direct call without it reads config/materials.yaml.
 """
 
 from __future__ import annotations

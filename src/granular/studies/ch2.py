@@ -25,6 +25,10 @@ Measures (stated once, used by every study)
 * *Force amplitude* ``F_m``: mean first-hump peak over the probe contacts i..j.
 * *Width* ``L_s = T_s V / a`` [diameters], T_s the temporal width of the first hump at
   contact j between its 5 % points (SPEC); the full width at half maximum is also kept.
+
+Every study function takes ``(cfg, materials=None)``: ``materials`` (name -> Material)
+is the table the scenes' material names resolve in; the pipeline passes the constants
+of the rule's params, a direct call without it reads config/materials.yaml.
 """
 
 from __future__ import annotations

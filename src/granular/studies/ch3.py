@@ -22,6 +22,10 @@ Measurement conventions (stated once, used by all three studies)
 * *Peak time*: the sample maximum of the first hump refined by the parabola through it
   and its two neighbours. Series are recorded at every time step for this, then
   decimated to ``samples`` points for storage.
+
+Every study function takes ``(cfg, materials=None)``: ``materials`` (name -> Material)
+is the table the scenes' material names resolve in; the pipeline passes the constants
+of the rule's params, a direct call without it reads config/materials.yaml.
 """
 
 from __future__ import annotations
