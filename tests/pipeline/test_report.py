@@ -24,7 +24,11 @@ from .conftest import ARTIFACTS, REPO, smk
 
 @pytest.fixture(scope="module")
 def report(ci_run) -> Path:
-    smk(ci_run, "--report", "results/report.html", "--cores", "2")
+    r = smk(ci_run, "--report", "results/report.html", "--cores", "2")
+    # every caption is valid reStructuredText (docutils reports problems as (LEVEL/n))
+    problems = [ln for ln in (r.stdout + r.stderr).splitlines()
+                if "(WARNING/" in ln or "(ERROR/" in ln or "(SEVERE/" in ln]
+    assert not problems, problems
     path = ci_run / "results" / "report.html"
     assert path.stat().st_size > 100_000
     return path
