@@ -138,3 +138,13 @@ def screenshot_result(binary: str, report: Path, path: str, category: str, png: 
     page.write_text(_inject(report.read_text(), _SHOW.format(
         category=json.dumps(category), content=json.dumps(content), path=json.dumps(path))))
     return screenshot(binary, page, png, size)
+
+
+def subcategory_page(report: Path, category: str, subcategory: str, workdir: Path) -> Path:
+    """A copy of the report that opens one sub-category's list of results."""
+    page = workdir / "report_subcategory.html"
+    page.write_text(_inject(report.read_text(), (
+        "<script>setTimeout(function () { app.setView({navbarMode: 'subcategory', "
+        f"category: {json.dumps(category)}, subcategory: {json.dumps(subcategory)}}}); "
+        "}, 300);</script>")))
+    return page

@@ -89,6 +89,15 @@ def test_figure_and_summary_views(report, chromium, tmp_path):
         assert shot.stat().st_size > 20_000, name
 
 
+def test_figures_are_listed_in_the_dissertations_order(report, chromium, tmp_path):
+    page = browser.subcategory_page(report, "Chapter 2", "Figures", tmp_path)
+    html = browser.dom(chromium, page)
+    found = re.findall(r">(Fig\. \d\d)<", html)
+    assert found == ["Fig. 06", "Fig. 07", "Fig. 08", "Fig. 09", "Fig. 10", "Fig. 11",
+                     "Fig. 12", "Fig. 13", "Fig. 53", "Fig. 54"], found
+    browser.screenshot(chromium, page, ARTIFACTS / "report_ch2_figures.png")
+
+
 def test_every_inventory_figure_is_in_the_report(report):
     results = browser.report_results(report)
     names = {Path(p).stem for p in results}

@@ -28,7 +28,8 @@ rule ch1_fig1b:
         "results/ch1/solitary.nc",
     output:
         png=report("results/figures/ch1/fig1b.png", caption="../report/ch1_fig1b.rst",
-                   category="Chapter 1", labels={"figure": "Fig. 1(b)", "kind": "R"}),
+                   category="Chapter 1", subcategory="Figures",
+                   labels={"figure": "Fig. 01(b)", "kind": "R"}),
         pdf="results/figures/ch1/fig1b.pdf",
     params:
         func="granular.figures.ch1:fig1b",
@@ -46,7 +47,8 @@ rule ch1_fig4a:
         "results/ch1/shock.nc",
     output:
         png=report("results/figures/ch1/fig4a.png", caption="../report/ch1_fig4a.rst",
-                   category="Chapter 1", labels={"figure": "Fig. 4(a)", "kind": "R"}),
+                   category="Chapter 1", subcategory="Figures",
+                   labels={"figure": "Fig. 04(a)", "kind": "R"}),
         pdf="results/figures/ch1/fig4a.pdf",
     params:
         func="granular.figures.ch1:fig4a",
@@ -65,6 +67,7 @@ rule ch1_speed_width:
     output:
         png=report("results/figures/ch1/speed_width.png",
                    caption="../report/ch1_speed_width.rst", category="Chapter 1",
+                   subcategory="Figures",
                    labels={"figure": "speed and width (added)", "kind": "R"}),
         pdf="results/figures/ch1/speed_width.pdf",
     params:

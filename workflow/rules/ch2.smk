@@ -40,8 +40,9 @@ rule ch2_figure:
         lambda w: f"results/ch2/{CH2_FIGURES[w.fig][0]}.nc",
     output:
         png=report("results/figures/ch2/{fig}.png", caption="../report/ch2_figure.rst",
-                   category="Chapter 2",
-                   labels=lambda w: {"figure": f"Fig. {w.fig[3:]}",
+                   category="Chapter 2", subcategory="Figures",
+                   # zero-padded: the report sorts labels as text
+                   labels=lambda w: {"figure": f"Fig. {int(w.fig[3:]):02d}",
                                      "kind": CH2_FIGURES[w.fig][1]}),
         pdf="results/figures/ch2/{fig}.pdf",
     wildcard_constraints:

@@ -38,7 +38,7 @@ rule ch3_fig16:
         "results/ch3/sensor.nc",
     output:
         png=report("results/figures/ch3/fig16.png", caption="../report/ch3_fig16.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 16", "kind": CH3_KINDS["fig16"]}),
         pdf="results/figures/ch3/fig16.pdf",
     params:
@@ -59,7 +59,7 @@ rule ch3_fig18:
         "results/ch3/sensor.nc",
     output:
         png=report("results/figures/ch3/fig18.png", caption="../report/ch3_fig18.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 18", "kind": CH3_KINDS["fig18"]}),
         pdf="results/figures/ch3/fig18.pdf",
     params:
@@ -78,7 +78,7 @@ rule ch3_fig20:
         "results/ch3/groups.nc",
     output:
         png=report("results/figures/ch3/fig20.png", caption="../report/ch3_fig20.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 20", "kind": CH3_KINDS["fig20"]}),
         pdf="results/figures/ch3/fig20.pdf",
     params:
@@ -97,7 +97,7 @@ rule ch3_fig22:
         "results/ch3/groups.nc",
     output:
         png=report("results/figures/ch3/fig22.png", caption="../report/ch3_fig22.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 22", "kind": CH3_KINDS["fig22"]}),
         pdf="results/figures/ch3/fig22.pdf",
     params:
@@ -116,7 +116,7 @@ rule ch3_fig56:
         "results/ch3/sensor.nc",
     output:
         png=report("results/figures/ch3/fig56.png", caption="../report/ch3_fig56.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 56", "kind": CH3_KINDS["fig56"]}),
         pdf="results/figures/ch3/fig56.pdf",
     params:
@@ -135,7 +135,7 @@ rule ch3_fig57:
         "results/ch3/decay.nc",
     output:
         png=report("results/figures/ch3/fig57.png", caption="../report/ch3_fig57.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 57", "kind": CH3_KINDS["fig57"]}),
         pdf="results/figures/ch3/fig57.pdf",
     params:
@@ -154,7 +154,7 @@ rule ch3_fig59:
         "results/ch3/decay.nc",
     output:
         png=report("results/figures/ch3/fig59.png", caption="../report/ch3_fig59.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 59", "kind": CH3_KINDS["fig59"]}),
         pdf="results/figures/ch3/fig59.pdf",
     params:
@@ -173,7 +173,7 @@ rule ch3_fig60:
         "results/ch3/groups.nc",
     output:
         png=report("results/figures/ch3/fig60.png", caption="../report/ch3_fig60.rst",
-                   category="Chapter 3",
+                   category="Chapter 3", subcategory="Figures",
                    labels={"figure": "Fig. 60", "kind": CH3_KINDS["fig60"]}),
         pdf="results/figures/ch3/fig60.pdf",
     params:
