@@ -22,6 +22,10 @@ Measurement conventions (stated once, used by all three studies)
 * *Peak time*: the sample maximum of the first hump refined by the parabola through it
   and its two neighbours. Series are recorded at every time step for this, then
   decimated to ``samples`` points for storage.
+
+Every study function takes ``(cfg, materials=None)``: ``materials`` (name -> Material)
+is the table the scenes' material names resolve in; the pipeline passes the constants
+of the rule's params, a direct call without it reads config/materials.yaml.
 """
 
 from __future__ import annotations
@@ -36,6 +40,7 @@ import xarray as xr
 from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials, resolve_material
 from granular.io.dataset import study_attrs
+from granular.io.progress import progress
 from granular.measures import waves
 from granular.measures.humps import first_hump
 from granular.numerics.integrate import Numerics, Record, RunResult, choose_dt, run
@@ -227,7 +232,7 @@ def _paper_refs(cfg: dict, cases: list[dict], ids: list[str]) -> dict:
     return out
 
 
-def sensor(cfg: dict) -> xr.Dataset:
+def sensor(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """N = 20 chains with sensor particles (Tables 3-5, Figs. 16 and 56).
 
     For every case (material, diameter, striker velocity) the chain of the base scene is
@@ -251,7 +256,7 @@ def sensor(cfg: dict) -> xr.Dataset:
         ``{id, material, diameter, velocity[, paper]}``), optional ``paper_values``
         (see :func:`_paper_refs`; stored as the JSON attribute ``paper_refs``).
     """
-    table = load_materials()
+    table = load_materials() if materials is None else materials
     base = cfg["base"]
     sensors = tuple(int(s) for s in cfg["sensors"])
     if len(sensors) != 2 or sensors[0] >= sensors[1]:
@@ -266,7 +271,7 @@ def sensor(cfg: dict) -> xr.Dataset:
     if len(set(ids)) != len(ids):
         raise SceneError("sensor.cases", f"case ids must be unique, got {ids}")
     outs, results, hashes = [], [], []
-    for i, case in enumerate(cases):
+    for i, case in enumerate(progress(cases, "ch3 sensor cases")):
         o, res, h = _sensor_case(base, case, f"sensor.cases[{i}]", sensors, table,
                                  transits, frac)
         idx = _decimate(res.time.size, nsamp)
@@ -349,14 +354,15 @@ def sensor(cfg: dict) -> xr.Dataset:
 
 # ----------------------------------------------------------------------------- groups
 def _pair_runs(base: dict, sys_a: tuple[Material, str | dict, float],
-               sys_b: tuple[Material, str | dict, float], v: float, transits: float
+               sys_b: tuple[Material, str | dict, float], v: float, transits: float,
+               table: dict[str, Material] | None = None
                ) -> tuple[RunResult, RunResult, str, str]:
     """Integrate two chains with one common dt and duration (aligned samples)."""
     N = int(base["particles"][0]["count"])
     durs = [transits * (N + 1) * D / float(eq.speed_from_impact(m, v))
             for m, _, D in (sys_a, sys_b)]
     duration = max(durs)
-    scenes = [build_scene(chain_scene(base, spec, D, v, duration)) for _, spec, D in
+    scenes = [build_scene(chain_scene(base, spec, D, v, duration), table) for _, spec, D in
               (sys_a, sys_b)]
     # the same dt for both: with equal beta the two ODEs are then the same discrete
     # map and their solutions agree to round-off (the tests rely on this)
@@ -397,7 +403,7 @@ def equivalence_errors(res_a: RunResult, res_b: RunResult, frac: float
     return full, first
 
 
-def groups(cfg: dict) -> xr.Dataset:
+def groups(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Generalized and restricted groups (Figs. 20, 22, 60; markers of Fig. 18).
 
     Each group is a pair (a, b) of 10-sphere chains with identical strikers at v_i. It
@@ -415,7 +421,7 @@ def groups(cfg: dict) -> xr.Dataset:
         ``samples``, ``unit_time``, ``base`` (scene), ``generalized`` and ``restricted``
         (lists of ``{a: {material, diameter}, b: {material, diameter}}``).
     """
-    table = load_materials()
+    table = load_materials() if materials is None else materials
     base = cfg["base"]
     v = _positive(cfg.get("velocity"), "groups.velocity", "m/s")
     transits = _positive(cfg.get("duration_transits", 2.6), "groups.duration_transits", "-")
@@ -451,7 +457,7 @@ def groups(cfg: dict) -> xr.Dataset:
     mats: list[list[str]] = []
     results, hashes = [], []
     fwhm_ratio = theory.crossing_width_over_support(1.5, 0.5)
-    for gi, (gid, kind, g) in enumerate(entries):
+    for gi, (gid, kind, g) in enumerate(progress(entries, "ch3 equivalent groups")):
         key = f"groups.{kind}[{int(gid[1:]) - 1}]"
         if not isinstance(g, dict) or set(g) != {"a", "b"}:
             raise SceneError(key, "must be a mapping with keys a and b")
@@ -468,7 +474,7 @@ def groups(cfg: dict) -> xr.Dataset:
         D_rule = eq.generalized_diameter(sys[1][0], sys[0][0], sys[0][2])
         for vi, variant in enumerate(variants):
             b = sys[1] if variant == "paper" else (sys[1][0], sys[1][1], D_rule)
-            ra, rb, ha, hb = _pair_runs(base, sys[0], b, v, transits)
+            ra, rb, ha, hb = _pair_runs(base, sys[0], b, v, transits, table)
             results += [ra, rb]
             hashes += [ha, hb]
             err_full[gi, vi], err_first[gi, vi] = equivalence_errors(ra, rb, frac)
@@ -541,7 +547,7 @@ def groups(cfg: dict) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- decay
-def decay(cfg: dict) -> xr.Dataset:
+def decay(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """App. E: a gap and guide friction against the ideal chain (Figs. 57, 59).
 
     Three runs of the base scene with one common time step: ``ideal``, ``gap`` (the
@@ -566,7 +572,7 @@ def decay(cfg: dict) -> xr.Dataset:
         sc = copy.deepcopy(base)
         sc.update(extra)
         try:
-            scenes[name] = build_scene(sc)
+            scenes[name] = build_scene(sc, materials)
         except SceneError as exc:
             raise SceneError(f"decay.{name}.{exc.key}", exc.message) from None
     N = scenes["ideal"].n_particles
