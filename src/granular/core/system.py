@@ -13,6 +13,7 @@ Sign convention: displacement ``u`` and velocity ``v`` are positive toward the f
 
 from __future__ import annotations
 
+from collections import namedtuple
 from dataclasses import InitVar, dataclass, field, replace
 
 import numpy as np
@@ -20,7 +21,12 @@ import numpy as np
 from granular.laws import registry
 from granular.laws.contact import Law, pack
 
-__all__ = ["System", "concatenate"]
+__all__ = ["System", "Links", "concatenate"]
+
+#: The link arrays as the kernel takes them (see :mod:`granular.numerics.kernel`):
+#: bodies, kind codes, parameters P (L, kp), state S (L, ks), gaps, dashpots, P[:, 0]
+#: contiguous, the runs of one kind (``seg``, ``seg_kind``), bond flags, effective gaps.
+Links = namedtuple("Links", "left right kind P S gap dash K0 seg seg_kind bond gap_eff")
 
 
 @dataclass
@@ -179,11 +185,9 @@ class System:
         return Law(k.name, tuple(self.P[link, :width]), tuple(self.S0[link, : k.n_state]),
                    name=k.name)
 
-    def links(self, state: np.ndarray | None = None, dashpot: bool = True):
-        """The link arrays as the kernel's :data:`~granular.numerics.kernel.Links`
-        (``state`` defaults to a copy of ``S0``)."""
-        from granular.numerics.kernel import Links
-
+    def links(self, state: np.ndarray | None = None, dashpot: bool = True) -> Links:
+        """The link arrays as the kernel takes them (:data:`Links`; ``state`` defaults
+        to a copy of ``S0``)."""
         S = self.S0.copy() if state is None else state
         dash = self.dashpot if (dashpot and self.dashpot is not None) else np.zeros(
             self.n_links)
@@ -195,26 +199,10 @@ class System:
                      np.ascontiguousarray(self.P[:, 0]), seg, seg_kind.astype(np.int64),
                      bond, np.where(bond, 0.0, self.gap))
 
-    def _eval(self, u: np.ndarray):
-        from granular.numerics.kernel import eval_links
-
-        return eval_links(np.asarray(u, dtype=np.float64), self.links())
-
     def approach(self, u: np.ndarray) -> np.ndarray:
         """Approach of every link [m], shape (L,), for displacements ``u`` (B,)."""
         d = u[self.left] - u[self.right]
         return np.where(self.bonded, d, d - self.gap)
-
-    def link_force(self, u: np.ndarray) -> np.ndarray:
-        """Elastic force of every link [N], shape (L,), at the initial state."""
-        return self._eval(u)[1]
-
-    def potential_energy(self, u: np.ndarray) -> float:
-        """Elastic energy of all links plus the potential of ``f_ext`` [J]."""
-        pe = float(self._eval(u)[2].sum())
-        if self.f_ext is not None:
-            pe -= float(np.dot(self.f_ext, u))
-        return pe
 
     def kinetic_energy(self, v: np.ndarray) -> float:
         """Kinetic energy of the mobile bodies [J]."""

@@ -232,7 +232,7 @@ def _energy_available(s: System) -> float:
     (``m`` the largest mobile mass) [J]."""
     mob = s.mobile
     e = 0.5 * float(np.sum(s.mass[mob] * s.v0[mob] ** 2))
-    e += float(np.sum(s._eval(s.u0)[2]))
+    e += float(np.sum(kernel.eval_links(s.u0, s.links())[2]))
     if np.any(~mob) and np.any(mob):
         mref = float(np.max(s.mass[mob]))
         e += float(np.sum(2.0 * mref * s.v0[~mob] ** 2))

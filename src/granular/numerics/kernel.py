@@ -36,6 +36,7 @@ from pathlib import Path
 import numba as nb
 import numpy as np
 
+from granular.core.system import Links
 from granular.laws import registry
 
 __all__ = ["Bodies", "Links", "Flags", "Rec", "Peaks", "Work", "law", "link_forces",
@@ -59,7 +60,6 @@ _each_energy_sum = law.each_energy_sum
 _HERTZ = law.codes["hertz"]
 
 Bodies = namedtuple("Bodies", "mass inv_mass f_ext fric onsite")
-Links = namedtuple("Links", "left right kind P S gap dash K0 seg seg_kind bond gap_eff")
 Flags = namedtuple("Flags", "use_ext use_fric use_onsite use_dash stateful layout")
 Rec = namedtuple("Rec", "every links bodies F v u out_F out_v out_u out_t chk_every out_E "
                  "member_b member_l")

@@ -114,7 +114,7 @@ def run_reference(s: System, duration: float, links: list[int] | None = None,
     pkt = np.zeros(len(links))
     for k, l in enumerate(links):
         for te, ye in zip(sol.t_events[k], sol.y_events[k], strict=True):
-            Fv = s.link_force(ye[:B])[l]
+            Fv = kernel.eval_links(np.ascontiguousarray(ye[:B]), Lk)[1][l]
             if Fv > pk[k]:
                 pk[k] = Fv
                 pkt[k] = te

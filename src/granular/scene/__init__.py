@@ -12,7 +12,11 @@ numerical core.
 from __future__ import annotations
 
 from importlib import import_module
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:  # the static form of the lazy names (type checkers, code digests)
+    from granular.scene.build import SCENE_KEYS, Scene, build_scene, scene_hash
+    from granular.scene.load import load_scene
 
 __all__ = ["Scene", "build_scene", "load_scene", "scene_hash", "SCENE_KEYS"]
 

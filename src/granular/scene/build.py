@@ -24,7 +24,6 @@ import numpy as np
 from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials, resolve_material
 from granular.core.system import System
-from granular.io.safety import show
 from granular.laws import contact as C
 from granular.numerics.integrate import Numerics, Record
 from granular.scene.checks import (
@@ -38,17 +37,13 @@ from granular.scene.checks import (
     positive,
     required,
 )
-from granular.scene.precheck import precheck
+from granular.scene.precheck import SCENE_KEYS, precheck
 
 __all__ = ["Scene", "build_scene", "scene_hash", "SCENE_KEYS"]
 
 SHAPES = ("sphere", "cylinder", "hollow_cylinder")
 SERIES = ("contact_force", "velocity", "displacement")
 
-SCENE_KEYS = {
-    "name", "description", "particles", "striker", "piston", "end", "precompression",
-    "gaps", "contacts", "friction", "gravity", "damping", "duration", "record", "numerics",
-}
 MAX_PARTICLES = 1_000_000  # scene building keeps one Python object per particle
 GROUP_KEYS = {"shape", "material", "diameter", "count", "length", "thickness", "contact",
               "mass"}
@@ -352,9 +347,7 @@ def _gaps(raw: dict, N: int, L: int) -> np.ndarray:
     gap = np.zeros(L)
     if "gaps" not in raw or raw["gaps"] is None:
         return gap
-    if not isinstance(raw["gaps"], list):
-        raise SceneError("gaps", "must be a list of {after: i, size: g} (1 <= i < N, "
-                                 f"g > 0 m), or left out; got {show(raw['gaps'])}")
+    # its type was checked by precheck
     for gi, g in enumerate(raw["gaps"]):
         key = f"gaps[{gi}]"
         mapping(g, key, {"after", "size"})
@@ -512,9 +505,8 @@ def build_scene(raw: dict, materials: dict[str, Material] | None = None) -> Scen
     SceneError
         The first invalid entry, with its key and allowed range.
     """
-    precheck(raw)
+    precheck(raw)  # top-level keys, text fields, the type of gaps
     raw = copy.deepcopy(raw)
-    mapping(raw, "", SCENE_KEYS)
     table = load_materials() if materials is None else materials
     name = str(raw.get("name", "scene"))
 

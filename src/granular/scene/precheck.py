@@ -13,10 +13,16 @@ from typing import Any
 from granular.core.errors import SceneError
 from granular.io.safety import show
 
-__all__ = ["TEXT_LIMITS", "text", "precheck"]
+__all__ = ["TEXT_LIMITS", "SCENE_KEYS", "text", "precheck"]
 
 #: longest accepted text of each text key [characters]
 TEXT_LIMITS = {"name": 200, "description": 10_000}
+
+#: the keys of a scene (README, "Scene format")
+SCENE_KEYS = {
+    "name", "description", "particles", "striker", "piston", "end", "precompression",
+    "gaps", "contacts", "friction", "gravity", "damping", "duration", "record", "numerics",
+}
 
 
 def text(x: Any, key: str, limit: int, one_line: bool = True) -> str:
@@ -42,9 +48,11 @@ def text(x: Any, key: str, limit: int, one_line: bool = True) -> str:
 
 
 def precheck(raw: Any) -> None:
-    """Checks of the free-text fields (``name``, ``description``): cheap, and run before
-    the solver modules are imported (:func:`granular.scene.load.read_scene`) as well as
-    by :func:`~granular.scene.build.build_scene` for scenes from the pipeline config.
+    """The scene's top-level keys, its free-text fields (``name``, ``description``) and
+    the type of ``gaps``: cheap checks, run before the solver modules are imported
+    (:func:`granular.scene.load.read_scene`) and by
+    :func:`~granular.scene.build.build_scene` (scenes from the pipeline config), which
+    checks everything else.
 
     Parameters
     ----------
@@ -59,6 +67,13 @@ def precheck(raw: Any) -> None:
     if not isinstance(raw, dict):
         raise SceneError("scene", f"must be a mapping of scene keys (README, 'Scene "
                                   f"format'), got {show(raw)}")
+    unknown = sorted((k for k in raw if k not in SCENE_KEYS), key=str)
+    if unknown:
+        raise SceneError(show(unknown[0]) if not isinstance(unknown[0], str) else unknown[0],
+                         f"unknown key; allowed: {sorted(SCENE_KEYS)}")
     for key, limit in TEXT_LIMITS.items():
         if key in raw:
             text(raw[key], key, limit, one_line=key == "name")
+    if "gaps" in raw and raw["gaps"] is not None and not isinstance(raw["gaps"], list):
+        raise SceneError("gaps", "must be a list of {after: i, size: g} (1 <= i < N, "
+                                 f"g > 0 m), or left out; got {show(raw['gaps'])}")
