@@ -215,51 +215,92 @@ def _generate_loops(ks: tuple[LawKind, ...]) -> str:
 
     The links are cut into segments of consecutive links of one kind (``seg[g]`` to
     ``seg[g+1]``, kind ``seg_kind[g]``: one segment for a uniform chain or a batch of
-    them, two for a striker on a chain of cylinders). Each segment is one contiguous
-    loop that calls its kind's function directly, inlined: no per-link dispatch, which
-    LLVM compiles poorly once it spans more than a few kinds (measured 60-110 ns
-    against 2 ns per Hertz link), and no index indirection.
+    them, two for a striker on a chain of cylinders). Each segment is one loop,
+    compiled as a function of its own, that calls its kind's function directly,
+    inlined: no per-link dispatch, which LLVM compiles poorly once it spans more than a
+    few kinds (measured 30-110 ns against 2-3 ns per Hertz link), and no index
+    indirection. The loops run over slices of the arrays (``F[lo:hi]``...), and
+    ``track`` (update the largest approach) is tested outside them: a loop from a
+    run-time ``lo`` over the whole arrays measured 11.5 against 9.6 ns per Palmgren
+    link.
     """
+    out: list[str] = []
 
-    def per_segment(head: list[str], body: list[str], tail: list[str]) -> list[str]:
-        out = list(head)
+    def segment_dispatch(name: str, args: str, total: bool = False) -> None:
+        call = args.replace("lo, hi", "seg[g], seg[g + 1]")
+        out.append(f"def {name}({args.replace('lo, hi', 'seg, seg_kind')}):")
+        if total:
+            out.append("    pe = 0.0")
         out.append("    for g in range(seg_kind.size):")
         out.append("        k = seg_kind[g]")
         for i, kd in enumerate(ks):
             kw = "if" if i == 0 else "elif"
-            gap = "" if kd.bonded else " - gap[l]"
             out.append(f"        {kw} k == {i}:  # {kd.name}")
-            out.append("            for l in range(seg[g], seg[g + 1]):")
-            out += ["                " + line.format(i=i, gap=gap) for line in body]
-        return out + tail
+            out.append(f"            {'pe += ' if total else ''}{name}__k{i}({call})")
+        out.append("    return pe" if total else "    return None")
+        out.append("")
 
-    lines = per_segment(
-        ["def each_force_chain(u, P, S, gap, seg, seg_kind, F, dmax, track):"],
-        ["d = u[l] - u[l + 1]{gap}",
-         "F[l] = k{i}_force_inl(P, S, l, d)",
-         "if track:",
-         "    dmax[l] = max(dmax[l], d)"], [""])
-    lines += per_segment(
-        ["def each_force_scatter(u, left, right, P, S, gap, seg, seg_kind, F, f, dmax,",
-         "                       track):"],
-        ["a = left[l]",
-         "b = right[l]",
-         "d = u[a] - u[b]{gap}",
-         "Fl = k{i}_force_inl(P, S, l, d)",
-         "F[l] = Fl",
-         "f[a] -= Fl",
-         "f[b] += Fl",
-         "if track:",
-         "    dmax[l] = max(dmax[l], d)"], [""])
-    lines += per_segment(
-        ["def each_energy(u, left, right, P, S, gap, seg, seg_kind, member_l, pe):"],
-        ["pe[member_l[l]] += k{i}_energy_inl(P, S, l, u[left[l]] - u[right[l]]{gap})"],
-        [""])
-    lines += per_segment(
-        ["def each_energy_sum(u, left, right, P, S, gap, seg, seg_kind):", "    pe = 0.0"],
-        ["pe += k{i}_energy_inl(P, S, l, u[left[l]] - u[right[l]]{gap})"],
-        ["    return pe"])
-    return "\n".join(lines) + "\n"
+    for i, kd in enumerate(ks):
+        gap = "" if kd.bonded else " - gg[j]"
+        f, e = f"k{i}_force_inl", f"k{i}_energy_inl"
+        out += [
+            f"def each_force_chain__k{i}(u, P, S, gap, lo, hi, F, dmax, track):  # {kd.name}",
+            "    uu = u[lo:hi + 1]",
+            "    FF = F[lo:hi]",
+            "    gg = gap[lo:hi]",
+            "    if track:",
+            "        dm = dmax[lo:hi]",
+            "        for j in range(FF.size):",
+            f"            d = uu[j] - uu[j + 1]{gap}",
+            f"            FF[j] = {f}(P, S, lo + j, d)",
+            "            dm[j] = max(dm[j], d)",
+            "    else:",
+            "        for j in range(FF.size):",
+            f"            FF[j] = {f}(P, S, lo + j, uu[j] - uu[j + 1]{gap})",
+            "",
+            f"def each_force_scatter__k{i}(u, left, right, P, S, gap, lo, hi, F, f, dmax,",
+            f"                           track):  # {kd.name}",
+            "    ll = left[lo:hi]",
+            "    rr = right[lo:hi]",
+            "    FF = F[lo:hi]",
+            "    gg = gap[lo:hi]",
+            "    dm = dmax[lo:hi]",
+            "    for j in range(FF.size):",
+            "        a = ll[j]",
+            "        b = rr[j]",
+            f"        d = u[a] - u[b]{gap}",
+            f"        Fl = {f}(P, S, lo + j, d)",
+            "        FF[j] = Fl",
+            "        f[a] -= Fl",
+            "        f[b] += Fl",
+            "        if track:",
+            "            dm[j] = max(dm[j], d)",
+            "",
+            f"def each_energy__k{i}(u, left, right, P, S, gap, lo, hi, member_l, pe):"
+            f"  # {kd.name}",
+            "    ll = left[lo:hi]",
+            "    rr = right[lo:hi]",
+            "    gg = gap[lo:hi]",
+            "    mm = member_l[lo:hi]",
+            "    for j in range(ll.size):",
+            f"        pe[mm[j]] += {e}(P, S, lo + j, u[ll[j]] - u[rr[j]]{gap})",
+            "",
+            f"def each_energy_sum__k{i}(u, left, right, P, S, gap, lo, hi):  # {kd.name}",
+            "    ll = left[lo:hi]",
+            "    rr = right[lo:hi]",
+            "    gg = gap[lo:hi]",
+            "    pe = 0.0",
+            "    for j in range(ll.size):",
+            f"        pe += {e}(P, S, lo + j, u[ll[j]] - u[rr[j]]{gap})",
+            "    return pe",
+            "",
+        ]
+    segment_dispatch("each_force_chain", "u, P, S, gap, lo, hi, F, dmax, track")
+    segment_dispatch("each_force_scatter",
+                     "u, left, right, P, S, gap, lo, hi, F, f, dmax, track")
+    segment_dispatch("each_energy", "u, left, right, P, S, gap, lo, hi, member_l, pe")
+    segment_dispatch("each_energy_sum", "u, left, right, P, S, gap, lo, hi", total=True)
+    return "\n".join(out) + "\n"
 
 
 def dispatch() -> SimpleNamespace:
@@ -282,6 +323,10 @@ def dispatch() -> SimpleNamespace:
         for fn in ("force", "energy"):
             ns[f"k{i}_{fn}_inl"] = nb.njit(inline="always")(getattr(k, fn).py_func)
     exec(compile(src, "<granular.laws.registry dispatch>", "exec"), ns)  # noqa: S102
+    # the per-kind loop functions are numba functions before the dispatches that call
+    # them are compiled (numba resolves a function's globals when it compiles it)
+    for key in [k for k in ns if "__k" in k and callable(ns[k])]:
+        ns[key] = nb.njit(ns[key])
     out = SimpleNamespace(source=src, codes={k.name: i for i, k in enumerate(ks)})
     for fn in [*FUNCTIONS, "bonded", "n_state", "each_force_chain", "each_force_scatter",
                "each_energy", "each_energy_sum"]:
