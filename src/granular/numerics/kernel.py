@@ -430,7 +430,9 @@ def _record(r, t, u, v, F, rF, rv, ru, links, bodies, out_t, out_F, out_v, out_u
 @nb.njit(cache=True)
 def start(u, v, B, Lk, Fl, kin_idx, Rc, Pk, W):
     """Initial forces, maxima, sample 0 and energy sample 0 of a run (in place)."""
-    _forces(u, v, B, Lk, Fl, W.F, W.f, W.fd, Pk.dmax, True)
+    # a run-time True: a literal would make numba compile the force loops once more
+    track = Pk.dmax.size >= 0
+    _forces(u, v, B, Lk, Fl, W.F, W.f, W.fd, Pk.dmax, track)
     for k in range(Pk.links.size):
         l = Pk.links[k]
         W.D1[k] = _approach(u, Lk, l)
@@ -723,9 +725,12 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
 @nb.njit(cache=True)
 def _keep(W, F, f, fd, r, c):
     """Carry the working arrays and counters of a chunk over to the next."""
-    W.F[:] = F
-    W.f[:] = f
-    W.fd[:] = fd
+    # explicit loops: slice assignment costs numba ~2 s of compilation
+    for i in range(F.size):
+        W.F[i] = F[i]
+    for i in range(f.size):
+        W.f[i] = f[i]
+        W.fd[i] = fd[i]
     W.cnt[0] = r
     W.cnt[1] = c
 
