@@ -623,8 +623,17 @@ def test_interrupt_at_any_moment_of_start_up_is_one_line(tmp_path):
         out, err = p.communicate(timeout=60)
         return p.returncode, err.decode()
 
+    # the moments are fractions of an uninterrupted check's own duration (it depends on
+    # the machine and on numba's cache), so that most of them fall inside the start-up
+    t0 = time.perf_counter()
+    whole = subprocess.run([sys.executable, "-m", "granular.cli", "check", "s.yaml"],
+                           cwd=tmp_path, env=_env(), stdin=subprocess.DEVNULL,
+                           capture_output=True, timeout=120)
+    took = time.perf_counter() - t0
+    assert whole.returncode == 0, whole.stderr
     with ThreadPoolExecutor(max_workers=2) as pool:
-        results = list(pool.map(trial, [0.3, 0.4, 0.5, 0.65, 0.8, 1.0, 1.2, 1.5]))
+        results = list(pool.map(trial, [took * f for f in (0.2, 0.3, 0.4, 0.5, 0.6, 0.7,
+                                                           0.8, 1.5)]))
     interrupted = 0
     for rc, err in results:
         assert "Traceback" not in err, err

@@ -25,8 +25,10 @@ __all__ = ["System", "Links", "concatenate"]
 
 #: The link arrays as the kernel takes them (see :mod:`granular.numerics.kernel`):
 #: bodies, kind codes, parameters P (L, kp), state S (L, ks), gaps, dashpots, P[:, 0]
-#: contiguous, the runs of one kind (``seg``, ``seg_kind``), bond flags, effective gaps.
-Links = namedtuple("Links", "left right kind P S gap dash K0 seg seg_kind bond gap_eff")
+#: contiguous, the runs of one kind (``seg``, ``seg_kind``), bond flags, effective gaps,
+#: and the links sorted by kind (``order``; kind k at ``order[kstart[k]:kstart[k+1]]``).
+Links = namedtuple("Links", "left right kind P S gap dash K0 seg seg_kind bond gap_eff "
+                            "order kstart")
 
 
 @dataclass
@@ -195,9 +197,12 @@ class System:
         seg = np.concatenate([[0], cut, [self.n_links]]).astype(np.int64)
         seg_kind = self.kind[seg[:-1]] if self.n_links else np.zeros(0, dtype=np.int64)
         bond = self.bonded
+        order = np.argsort(self.kind, kind="stable").astype(np.int64)
+        kstart = np.searchsorted(self.kind[order], np.arange(len(registry.kinds()) + 1)
+                                 ).astype(np.int64)
         return Links(self.left, self.right, self.kind, self.P, S, self.gap, dash,
                      np.ascontiguousarray(self.P[:, 0]), seg, seg_kind.astype(np.int64),
-                     bond, np.where(bond, 0.0, self.gap))
+                     bond, np.where(bond, 0.0, self.gap), order, kstart)
 
     def approach(self, u: np.ndarray) -> np.ndarray:
         """Approach of every link [m], shape (L,), for displacements ``u`` (B,)."""

@@ -295,6 +295,35 @@ def _generate_loops(ks: tuple[LawKind, ...]) -> str:
             "    return pe",
             "",
         ]
+    # links visited kind by kind through an index (for topologies whose kinds
+    # interleave, such as layered particles: one call per short segment costs more
+    # than the indirection)
+    for i, kd in enumerate(ks):
+        gap = "" if kd.bonded else " - gap[l]"
+        out += [
+            f"def each_force_scatter_idx__k{i}(u, left, right, P, S, gap, order, lo, hi, F,",
+            f"                               f, dmax, track):  # {kd.name}",
+            "    for q in range(lo, hi):",
+            "        l = order[q]",
+            "        a = left[l]",
+            "        b = right[l]",
+            f"        d = u[a] - u[b]{gap}",
+            f"        Fl = k{i}_force_inl(P, S, l, d)",
+            "        F[l] = Fl",
+            "        f[a] -= Fl",
+            "        f[b] += Fl",
+            "        if track:",
+            "            dmax[l] = max(dmax[l], d)",
+            "",
+        ]
+    out.append("def each_force_scatter_idx(u, left, right, P, S, gap, order, kstart, F, f,")
+    out.append("                           dmax, track):")
+    for i, kd in enumerate(ks):
+        out.append(f"    if kstart[{i}] < kstart[{i + 1}]:  # {kd.name}")
+        out.append(f"        each_force_scatter_idx__k{i}(u, left, right, P, S, gap, order, "
+                   f"kstart[{i}], kstart[{i + 1}], F, f, dmax, track)")
+    out.append("    return None")
+    out.append("")
     segment_dispatch("each_force_chain", "u, P, S, gap, lo, hi, F, dmax, track")
     segment_dispatch("each_force_scatter",
                      "u, left, right, P, S, gap, lo, hi, F, f, dmax, track")
@@ -329,7 +358,7 @@ def dispatch() -> SimpleNamespace:
         ns[key] = nb.njit(ns[key])
     out = SimpleNamespace(source=src, codes={k.name: i for i, k in enumerate(ks)})
     for fn in [*FUNCTIONS, "bonded", "n_state", "each_force_chain", "each_force_scatter",
-               "each_energy", "each_energy_sum"]:
+               "each_force_scatter_idx", "each_energy", "each_energy_sum"]:
         opts = {"inline": "always"} if fn in _INLINE else {}
         setattr(out, fn, nb.njit(**opts)(ns[fn]))
     _FROZEN.append(out)

@@ -389,9 +389,11 @@ def run_checked(s: System, duration: float, record: Record | None = None,
 
 
 def _flags(s: System, nsteps: int) -> kernel.Flags:
+    n_runs = int(np.count_nonzero(np.diff(s.kind))) + 1 if s.n_links else 0
     return kernel.Flags(s.f_ext is not None, s.friction_acc is not None,
                         s.onsite_rate is not None, s.dashpot is not None, s.stateful,
-                        kernel.link_layout(s.left, s.right, s.kind, s.n_bodies))
+                        kernel.link_layout(s.left, s.right, s.kind, s.n_bodies),
+                        n_runs > kernel.MAX_SEGMENTS)
 
 
 def _bodies(s: System, inv_m: np.ndarray) -> kernel.Bodies:

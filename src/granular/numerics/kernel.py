@@ -55,12 +55,13 @@ _d_energy = law.approach_for_energy
 _d_force = law.approach_for_force
 _each_force_scatter = law.each_force_scatter
 _each_force_chain = law.each_force_chain
+_each_force_scatter_idx = law.each_force_scatter_idx
 _each_energy = law.each_energy
 _each_energy_sum = law.each_energy_sum
 _HERTZ = law.codes["hertz"]
 
 Bodies = namedtuple("Bodies", "mass inv_mass f_ext fric onsite")
-Flags = namedtuple("Flags", "use_ext use_fric use_onsite use_dash stateful layout")
+Flags = namedtuple("Flags", "use_ext use_fric use_onsite use_dash stateful layout by_kind")
 Rec = namedtuple("Rec", "every links bodies F v u out_F out_v out_u out_t chk_every out_E "
                  "member_b member_l")
 Peaks = namedtuple("Peaks", "links bodies F F_t V V_t dmax impulse lleft lright lgap")
@@ -71,6 +72,9 @@ GENERAL = 0
 CHAIN = 1
 CHAIN_HERTZ = 2
 CHAIN_MIN_LINKS = 64
+#: above this many runs of one kind (layered particles: bonds and contacts interleave)
+#: the general loop visits the links kind by kind through an index instead of run by run
+MAX_SEGMENTS = 8
 
 
 def link_layout(left: np.ndarray, right: np.ndarray, kind: np.ndarray, n_bodies: int) -> int:
@@ -128,8 +132,12 @@ def link_forces(u, v, B, Lk, use_ext, use_dash, F, f, fd, dmax, track):
         f_ext = B.f_ext
         for i in range(nb_):
             f[i] = f_ext[i]
-    _each_force_scatter(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind, F,
-                        f, dmax, track)
+    if Lk.seg_kind.size > MAX_SEGMENTS:
+        _each_force_scatter_idx(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.order,
+                                Lk.kstart, F, f, dmax, track)
+    else:
+        _each_force_scatter(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind,
+                            F, f, dmax, track)
     if use_dash:
         _dashpot_forces(u, v, Lk, fd)
 
@@ -205,7 +213,7 @@ def _forces(u, v, B, Lk, Fl, F, f, fd, dmax, track):
                 f[i] += B.f_ext[i]
         if Fl.use_dash:
             _dashpot_forces(u, v, Lk, fd)
-    elif Fl.layout == CHAIN:
+    elif Fl.layout == CHAIN and not Fl.by_kind:
         chain_forces(u, v, B, Lk, Fl.use_ext, Fl.use_dash, F, f, fd, dmax, track)
     else:
         link_forces(u, v, B, Lk, Fl.use_ext, Fl.use_dash, F, f, fd, dmax, track)
@@ -561,6 +569,9 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     dash = Lk.dash
     seg = Lk.seg
     seg_kind = Lk.seg_kind
+    order = Lk.order
+    kstart = Lk.kstart
+    by_kind = Fl.by_kind
     mass = B.mass
     ke_m = W.ke
     pe_m = W.pe
@@ -611,7 +622,7 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                         f[i] += f_ext[i]
                 if use_dash:
                     _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
-            elif layout == CHAIN:
+            elif layout == CHAIN and not by_kind:
                 # plain chain of other or mixed kinds: by-kind loops, then gather
                 _each_force_chain(u, P, S, gap_l, seg, seg_kind, F, dmax, last)
                 _gather(F, f)
@@ -621,15 +632,20 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                 if use_dash:
                     _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
             else:
-                # any topology: by-kind loops that scatter onto the bodies
+                # any topology (and plain chains whose kinds interleave): by-kind loops
+                # that scatter onto the bodies
                 if use_ext:
                     for i in range(nbod):
                         f[i] = f_ext[i]
                 else:
                     for i in range(nbod):
                         f[i] = 0.0
-                _each_force_scatter(u, left, right, P, S, gap_l, seg, seg_kind, F, f, dmax,
-                                    last)
+                if by_kind:
+                    _each_force_scatter_idx(u, left, right, P, S, gap_l, order, kstart, F,
+                                            f, dmax, last)
+                else:
+                    _each_force_scatter(u, left, right, P, S, gap_l, seg, seg_kind, F, f,
+                                        dmax, last)
                 if use_dash:
                     _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
             if kin_idx.size > 0:
