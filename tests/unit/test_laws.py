@@ -284,7 +284,7 @@ NEW_KIND = textwrap.dedent('''
 
 def test_a_kind_added_to_the_registry_reaches_every_consumer(tmp_path):
     """Registered in a fresh interpreter (its own numba cache; one compilation of the
-    kernel, ~30 s): the time step, the energy check, the peak tracking, the reference
+    kernel, ~25 s): the time step, the energy check, the peak tracking, the reference
     path (or its refusal for a state-carrying kind) and the dataset all use the new
     kinds, with no edit elsewhere."""
     variant = "stateful"  # registers a stateless and a state-carrying kind
@@ -307,7 +307,7 @@ def test_a_kind_added_to_the_registry_reaches_every_consumer(tmp_path):
     assert "drifting_bond" in out["refused"]
 
 
-def test_registry_fingerprint_changes_with_the_kinds():
+def test_registry_fingerprint_is_stable_and_the_registry_frozen_once_built():
     fp = registry.fingerprint()
     assert len(fp) == 64 and fp == registry.fingerprint()
     with pytest.raises(RuntimeError, match="before importing"):

@@ -247,20 +247,30 @@ def _tab_interval(P, l, d):
     return lo
 
 
-@_jit
-def _tab_force(P, S, l, d):  # noqa: ARG001
-    if d <= 0.0:
-        return 0.0
+@nb.njit(inline="always")
+def _tab_piece(P, l, d):
+    """The table piece holding approach d > 0: (beyond, x0, y0, s0, e0, h, y1, s1), the
+    knot on its left (approach, force, slope, energy), its width and right knot's force
+    and slope; ``beyond`` past the last knot (h, y1, s1 then unused)."""
     m = int(P[l, 0])
     i = _tab_interval(P, l, d)
     x0 = P[l, 1 + i]
     y0 = P[l, 1 + m + i]
     s0 = P[l, 1 + 2 * m + i]
+    e0 = P[l, 1 + 3 * m + i]
     if i == m - 1:
+        return True, x0, y0, s0, e0, 0.0, 0.0, 0.0
+    return (False, x0, y0, s0, e0, P[l, 2 + i] - x0, P[l, 2 + m + i],
+            P[l, 2 + 2 * m + i])
+
+
+@_jit
+def _tab_force(P, S, l, d):  # noqa: ARG001
+    if d <= 0.0:
+        return 0.0
+    beyond, x0, y0, s0, _e0, h, y1, s1 = _tab_piece(P, l, d)
+    if beyond:
         return y0 + s0 * (d - x0)
-    h = P[l, 2 + i] - x0
-    y1 = P[l, 2 + m + i]
-    s1 = P[l, 2 + 2 * m + i]
     t = (d - x0) / h
     t2 = t * t
     t3 = t2 * t
@@ -272,18 +282,10 @@ def _tab_force(P, S, l, d):  # noqa: ARG001
 def _tab_energy(P, S, l, d):  # noqa: ARG001
     if d <= 0.0:
         return 0.0
-    m = int(P[l, 0])
-    i = _tab_interval(P, l, d)
-    x0 = P[l, 1 + i]
-    y0 = P[l, 1 + m + i]
-    s0 = P[l, 1 + 2 * m + i]
-    e0 = P[l, 1 + 3 * m + i]
-    if i == m - 1:
+    beyond, x0, y0, s0, e0, h, y1, s1 = _tab_piece(P, l, d)
+    if beyond:
         r = d - x0
         return e0 + y0 * r + 0.5 * s0 * r * r
-    h = P[l, 2 + i] - x0
-    y1 = P[l, 2 + m + i]
-    s1 = P[l, 2 + 2 * m + i]
     t = (d - x0) / h
     t2 = t * t
     t3 = t2 * t

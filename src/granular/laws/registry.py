@@ -61,8 +61,8 @@ FUNCTIONS = {
     "valid_approach": "P, l",
 }
 # No numba-level inlining (inline="always"): LLVM inlines these small functions by
-# itself, and numba's IR inlining of the kinds into the dispatch measured 20-50x
-# slower (34 against 1.8 ns per Hertz link, numba 0.68).
+# itself, and numba's IR inlining of the kinds into the dispatch measured
+# slower (about 19x: 34 against 1.8 ns per Hertz link, numba 0.68).
 _INLINE: set[str] = set()
 
 

@@ -40,7 +40,7 @@ from granular.core.system import Links
 from granular.laws import registry
 
 __all__ = ["Bodies", "Links", "Flags", "Rec", "Peaks", "Work", "law", "link_forces",
-           "chain_forces", "link_layout", "energies", "start", "advance", "finish",
+           "chain_forces", "link_layout", "start", "advance", "finish",
            "stability_dt", "approach_bound", "eval_links", "any_softening", "GENERAL", "CHAIN",
            "CHAIN_HERTZ"]
 
@@ -217,40 +217,6 @@ def _forces(u, v, B, Lk, Fl, F, f, fd, dmax, track):
         chain_forces(u, v, B, Lk, Fl.use_ext, Fl.use_dash, F, f, fd, dmax, track)
     else:
         link_forces(u, v, B, Lk, Fl.use_ext, Fl.use_dash, F, f, fd, dmax, track)
-
-
-@nb.njit(cache=True, inline="always")
-def energies(u, v, B, Lk, use_ext, member_b, member_l, ke, pe):
-    """Kinetic energy of mobile bodies and potential energy (links + f_ext) [J] of
-    each batch member, into ``ke`` and ``pe`` (float64[M]); ``member_b`` (int64[B])
-    and ``member_l`` (int64[L]) give the member of each body and link."""
-    inv_mass = B.inv_mass
-    mass = B.mass
-    f_ext = B.f_ext
-    if ke.size == 1:
-        # a single chain: plain sums (no member indirection)
-        k = 0.0
-        for i in range(u.size):
-            if inv_mass[i] > 0.0:
-                k += 0.5 * mass[i] * v[i] * v[i]
-        p = _each_energy_sum(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind)
-        if use_ext:
-            for i in range(u.size):
-                p -= f_ext[i] * u[i]
-        ke[0] = k
-        pe[0] = p
-        return
-    for m in range(ke.size):
-        ke[m] = 0.0
-        pe[m] = 0.0
-    for i in range(u.size):
-        if inv_mass[i] > 0.0:
-            ke[member_b[i]] += 0.5 * mass[i] * v[i] * v[i]
-    _each_energy(u, Lk.left, Lk.right, Lk.P, Lk.S, Lk.gap, Lk.seg, Lk.seg_kind, member_l,
-                 pe)
-    if use_ext:
-        for i in range(u.size):
-            pe[member_b[i]] -= f_ext[i] * u[i]
 
 
 @nb.njit(cache=True)
@@ -507,8 +473,8 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     """
     nbod = u.size
     nl = Lk.left.size
-    # local working copies: LLVM then knows they alias nothing and vectorizes the
-    # force loops (measured 3.5x faster than working in W's arrays at N = 30)
+    # local working copies, so that LLVM knows they alias none of the arguments (the
+    # old kernel allocated them here); W's arrays are refreshed at the chunk's end
     F = W.F.copy()
     f = W.f.copy()
     fd = W.fd.copy()
@@ -528,7 +494,8 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     impulse = Pk.impulse
     # every field of the named tuples is read here, once: in numba each read of a
     # tuple's array field takes a reference (an atomic increment and decrement), which
-    # in the step loop measured ~100 ns per access
+    # in the step loop (measured: tracking the maxima of 2 contacts cost 230 ns a step
+    # through the tuples' fields, under 10 ns with them read here)
     use_ext = Fl.use_ext
     use_fric = Fl.use_fric
     use_onsite = Fl.use_onsite
