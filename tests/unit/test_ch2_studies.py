@@ -21,6 +21,32 @@ def test_first_hump_finds_the_incident_pulse_not_the_larger_reflection():
     assert t[h.window][-1] < 0.7
 
 
+def _walked_window(y: np.ndarray, i0: int, i1: int) -> slice:
+    """The hump's window as the sample-by-sample walk defines it (the reference for the
+    vectorized search of first_hump)."""
+    lo = i0
+    while lo > 0 and y[lo - 1] <= y[lo]:
+        lo -= 1
+    hi = i1 - 1
+    while hi < y.size - 1 and y[hi + 1] <= y[hi]:
+        hi += 1
+    return slice(lo, hi + 1)
+
+
+def test_hump_window_equals_the_walk_down_both_flanks():
+    rng = np.random.default_rng(3)
+    t = np.linspace(0, 1, 3001)
+    pulse = np.exp(-((t - 0.4) / 0.05) ** 2)
+    cases = [pulse, np.where(t < 0.3, 0.0, pulse),                     # flat zeros before
+             np.where(t > 0.5, 0.0, pulse),                            # flat zeros after
+             pulse + 0.01 * rng.standard_normal(t.size),               # ripples on both
+             np.round(pulse, 2),                                       # plateaus (ties)
+             np.exp(-((t - 0.002) / 0.05) ** 2) + 0.5 * np.exp(-((t - 0.9) / 0.02) ** 2)]
+    for k, y in enumerate(cases):
+        h = first_hump(t, y, 0.2)
+        assert h.window == _walked_window(y, h.start, h.stop), k
+
+
 def test_leading_width_is_smooth_where_a_trailing_tail_makes_the_full_width_jump():
     """A hump followed by a tail whose first minimum sits near the 5 % level: the full
     5 % width jumps when the minimum crosses it; the doubled leading half-width does

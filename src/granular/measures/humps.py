@@ -82,12 +82,14 @@ def first_hump(t: np.ndarray, y: np.ndarray, fraction: float) -> Hump:
     off = 0.5 * (ym - yp) / den if den < 0.0 else 0.0
     t_peak = float(t[k]) + off * float(t[k + 1] - t[k])
     peak = y0 - 0.25 * (ym - yp) * off
-    lo = i0
-    while lo > 0 and y[lo - 1] <= y[lo]:
-        lo -= 1
-    hi = i1 - 1
-    while hi < y.size - 1 and y[hi + 1] <= y[hi]:
-        hi += 1
+    # the window runs down both flanks to the nearest rise: back from i0 while samples
+    # do not increase, on from i1 - 1 while they do not increase (vectorized: a record
+    # of zeros before the pulse made a sample-by-sample Python walk cost 17 ms on the
+    # 16 600 samples of a Chapter 3 sensor)
+    rise_before = np.flatnonzero(y[:i0] > y[1:i0 + 1])   # y[j - 1] > y[j] at j = k + 1
+    lo = int(rise_before[-1]) + 1 if rise_before.size else 0
+    rise_after = np.flatnonzero(y[i1:] > y[i1 - 1:-1])   # y[j + 1] > y[j] at j = i1-1+k
+    hi = i1 - 1 + int(rise_after[0]) if rise_after.size else y.size - 1
     return Hump(t_peak, peak, i0, i1, slice(lo, hi + 1))
 
 
