@@ -191,7 +191,7 @@ def _member(res: RunResult, s: System, k: int, m: int, bs: slice, ls: slice,
     dmax = res.dmax[ls]
     Lk = s.links(res.state[ls])
     dt_crit = stability_limit(s, np.maximum(dmax, 0.0), soft_floor=False,
-                              state=res.state[ls]) / float(
+                              links=Lk) / float(
                                   np.max(np.abs(res.numerics.substeps())))
     if kernel.any_softening(Lk):
         # softening laws: the group's a-priori floor (see integrate._integrate)
@@ -211,4 +211,5 @@ def _member(res: RunResult, s: System, k: int, m: int, bs: slice, ls: slice,
         stability_margin=dt_crit / res.dt,
         energy_error=float(res.member_energy_error[k]), nsteps=res.nsteps,
         wall_time=res.wall_time / m, numerics=res.numerics, refinements=res.refinements,
-        member_energy=E, member_energy_error=res.member_energy_error[k:k + 1])
+        member_energy=E, member_energy_error=res.member_energy_error[k:k + 1],
+        link_arrays=Lk)

@@ -32,6 +32,7 @@ Checks (a run that fails either is refused and nothing is returned)
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 import time as _time
@@ -41,7 +42,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from granular.core.errors import RunRefused, SceneError
-from granular.core.system import System
+from granular.core.system import Links, System
 from granular.numerics import kernel
 
 __all__ = ["Numerics", "Record", "RunResult", "check_interval", "choose_dt", "run",
@@ -201,6 +202,9 @@ class RunResult:
     refinements: int = 0
     member_energy: np.ndarray | None = None
     member_energy_error: np.ndarray | None = None
+    #: the kernel's link arrays of the run (``System.links()``), kept so that queries
+    #: of the result do not rebuild them
+    link_arrays: Links | None = field(default=None, repr=False)
 
     @property
     def momentum_error(self) -> float:
@@ -220,23 +224,27 @@ class RunResult:
         scale = max(abs(p0), abs(p1), float(np.sum(np.abs(self.impulse))), 1e-300)
         return abs(balance) / scale
 
-    @property
+    @functools.cached_property
     def beyond_range(self) -> np.ndarray:
         """Links (indices) whose largest approach exceeded their law's calibrated
-        range (``Law.valid_approach``; only tabulated laws have a finite one)."""
-        s = self.system
+        range (``Law.valid_approach``; only tabulated laws have a finite one).
+        Computed once per result (the run's checks and its dataset both ask)."""
         # one numba pass over the links (a Law object per link cost 18 us a link: 36 ms
         # of every run of a 2000-sphere chain)
-        valid = np.where(np.isfinite(self.dmax), kernel.valid_approaches(s.links()), np.inf)
+        valid = np.where(np.isfinite(self.dmax), kernel.valid_approaches(self._links()),
+                         np.inf)
         return np.flatnonzero(self.dmax > valid)
 
+    def _links(self) -> Links:
+        return self.system.links() if self.link_arrays is None else self.link_arrays
 
-def _energy_available(s: System) -> float:
+
+def _energy_available(s: System, links: Links | None = None) -> float:
     """Initial kinetic + stored energy, plus ``2 m v^2`` per moving kinematic body
-    (``m`` the largest mobile mass) [J]."""
+    (``m`` the largest mobile mass) [J]. ``links``: ``s.links()`` if already built."""
     mob = s.mobile
     e = 0.5 * float(np.sum(s.mass[mob] * s.v0[mob] ** 2))
-    e += float(np.sum(kernel.eval_links(s.u0, s.links())[2]))
+    e += float(np.sum(kernel.eval_links(s.u0, s.links() if links is None else links)[2]))
     if np.any(~mob) and np.any(mob):
         mref = float(np.max(s.mass[mob]))
         e += float(np.sum(2.0 * mref * s.v0[~mob] ** 2))
@@ -244,17 +252,21 @@ def _energy_available(s: System) -> float:
 
 
 def stability_limit(s: System, d: np.ndarray, soft_floor: bool = True,
-                    inv_mass: np.ndarray | None = None, state: np.ndarray | None = None
-                    ) -> float:
+                    inv_mass: np.ndarray | None = None, state: np.ndarray | None = None,
+                    links: Links | None = None) -> float:
     """Verlet limit ``2/w_max`` [s] with the links' time-step stiffnesses at approaches
     ``d`` (L,).
 
     See :func:`granular.numerics.kernel.stability_dt`; with a dashpot the limit is
-    ``2 / (w_max + lam_c)``, ``lam_c = max_i inv_mass_i sum_l 2 c_l``.
+    ``2 / (w_max + lam_c)``, ``lam_c = max_i inv_mass_i sum_l 2 c_l``. ``links``: the
+    link arrays if already built (their state is used; ``state`` then must be None).
     """
     inv_m = s.inv_mass if inv_mass is None else inv_mass
-    dt = kernel.stability_dt(s.links(state), np.asarray(d, dtype=np.float64), inv_m,
-                             soft_floor)
+    if links is None:
+        links = s.links(state)
+    elif state is not None:
+        links = links._replace(S=state)
+    dt = kernel.stability_dt(links, np.asarray(d, dtype=np.float64), inv_m, soft_floor)
     if s.dashpot is not None:
         cl = np.bincount(s.left, 2.0 * s.dashpot, s.n_bodies) + np.bincount(
             s.right, 2.0 * s.dashpot, s.n_bodies)
@@ -268,14 +280,18 @@ def stability_limit(s: System, d: np.ndarray, soft_floor: bool = True,
 
 
 def choose_dt(s: System, duration: float, numerics: Numerics,
-              inv_mass: np.ndarray | None = None) -> tuple[float, float]:
-    """Time step [s] and its a-priori stability limit [s] for a scene."""
+              inv_mass: np.ndarray | None = None, links: Links | None = None
+              ) -> tuple[float, float]:
+    """Time step [s] and its a-priori stability limit [s] for a scene (``links``:
+    ``s.links()`` if already built)."""
     # largest approach each link could reach if all the energy went into it, plus twice
     # the static approach under all external forces at once (gravity, precompression:
     # work they do as the chain moves is not in the initial energy)
     f_tot = float(np.sum(np.abs(s.f_ext[s.mobile]))) if s.f_ext is not None else 0.0
-    bound = kernel.approach_bound(s.links(), s.u0, _energy_available(s), f_tot)
-    dt_crit = stability_limit(s, bound, inv_mass=inv_mass)
+    if links is None:
+        links = s.links()
+    bound = kernel.approach_bound(links, s.u0, _energy_available(s, links), f_tot)
+    dt_crit = stability_limit(s, bound, inv_mass=inv_mass, links=links)
     dt_crit /= float(np.max(np.abs(numerics.substeps())))
     if numerics.dt is not None:
         dt = float(numerics.dt)
@@ -356,9 +372,11 @@ def run_checked(s: System, duration: float, record: Record | None = None,
                          "damping, dashpot or state-carrying link): its negative substep "
                          "would run them backwards")
     inv_m = s.inv_mass
-    dt, dt_crit0 = choose_dt(s, duration, numerics, inv_m)
+    links = s.links()  # built once per call: every step below reads the same arrays
+    dt, dt_crit0 = choose_dt(s, duration, numerics, inv_m, links)
     check_interval(record, dt)
-    res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress, members)
+    res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress, members,
+                     links)
     refined = 0
     first_error = res.energy_error
     while (check and numerics.dt is None and refined < numerics.refinements
@@ -368,7 +386,7 @@ def run_checked(s: System, duration: float, record: Record | None = None,
         # Verlet's energy error scales as dt^2: take the step the measured error asks for
         dt = res.dt * min(0.5, 0.8 * math.sqrt(numerics.energy_tolerance / res.energy_error))
         res = _integrate(s, duration, record, numerics, dt, dt_crit0, inv_m, progress,
-                         members)
+                         members, links)
         refined += 1
     res.refinements = refined
     if check:
@@ -441,11 +459,14 @@ def energy_errors(E: np.ndarray) -> np.ndarray:
 
 def _integrate(s: System, duration: float, record: Record, numerics: Numerics, dt: float,
                dt_crit0: float, inv_m: np.ndarray, progress: Progress | None = None,
-               members: tuple[np.ndarray, np.ndarray, int] | None = None) -> RunResult:
+               members: tuple[np.ndarray, np.ndarray, int] | None = None,
+               link_arrays: Links | None = None) -> RunResult:
     """One kernel run at step ``dt`` (rounded to fit ``duration``), without the checks.
 
     ``members``: (member of each body int64[B], member of each link int64[L], M) for a
     batch of independent chains, whose energies are then balanced member by member.
+    ``link_arrays``: ``s.links()`` if already built (the run starts from a copy of
+    ``S0``).
     """
     if members is None:
         members = (np.zeros(s.n_bodies, dtype=np.int64), np.zeros(s.n_links, dtype=np.int64),
@@ -480,7 +501,7 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
                     np.zeros((nrec, bodies.size) if rec_v else (0, 0)),
                     np.zeros((nrec, bodies.size) if rec_u else (0, 0)),
                     np.zeros(nrec), chk, np.zeros((nchk + 1, M, 5)), member_b, member_l)
-    Lk = s.links()
+    Lk = s.links() if link_arrays is None else link_arrays._replace(S=s.S0.copy())
     Pk = kernel.Peaks(links, bodies, np.zeros(links.size), np.zeros(links.size),
                       np.zeros(bodies.size), np.zeros(bodies.size),
                       np.full(s.n_links, -np.inf), np.zeros(s.n_bodies),
@@ -528,7 +549,7 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
     dmax = Pk.dmax
     # links that never closed carry no stiffness during the run
     dt_crit = stability_limit(s, np.maximum(dmax, 0.0), soft_floor=False, inv_mass=inv_m,
-                              state=Lk.S) / float(np.max(np.abs(subs)))
+                              links=Lk) / float(np.max(np.abs(subs)))
     if kernel.any_softening(Lk):
         # softening laws are stiffest at first touch: keep the a-priori floor
         dt_crit = min(dt_crit, dt_crit0)
@@ -540,4 +561,4 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
         peak_velocity_time=Pk.V_t, energy=out_E, u=u, v=v, impulse=Pk.impulse, dmax=dmax,
         state=Lk.S, dt=dt, dt_crit=dt_crit, stability_margin=dt_crit / dt,
         energy_error=energy_error, nsteps=nsteps, wall_time=wall, numerics=numerics,
-        member_energy=member_E, member_energy_error=member_err)
+        member_energy=member_E, member_energy_error=member_err, link_arrays=Lk)
