@@ -274,8 +274,9 @@ def _hermite_max(y0, r0, y1, r1, h):
 
 @nb.njit(cache=True)
 def _kick(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric, use_onsite, h,
-          first, kin_idx, impulse, member_b, acc, wb):
-    """Half-step kick with the velocity-dependent terms.
+          first, kin_idx, impulse, member_b, acc, wb, u, h_drift):
+    """Half-step kick with the velocity-dependent terms (and, in the opening half, the
+    drift ``u += h_drift v`` of the same pass: one pass over the bodies fewer).
 
     Per body: on-site damping over h (exact exponential, the factor ``damp[i] =
     exp(-rate_i h)``) *before* the force kick in the opening half (``first``) and
@@ -312,6 +313,9 @@ def _kick(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric, use_onsite
             w += h * fd[i] * vm
         wb[i] -= w
         v[i] = v2
+        if first:
+            # kinematic bodies move at their own constant velocity
+            u[i] += h_drift * v2
     if use_dash:
         for k in range(kin_idx.size):
             ik = kin_idx[k]
@@ -349,25 +353,36 @@ def _dash_coeff_chain(u, gap_eff, bond, dash, ce):
 
 
 @nb.njit(cache=True, inline="always")
-def _dash_chain_predicted(v, f, fd, inv_mass, hh, ce, cl):
-    """:func:`_dash_chain` at the predicted closing velocities ``v* = v + hh (f + fd)/m``
-    (each computed where it is used, as the separate pass computed it: the same
-    numbers, one pass fewer)."""
-    for l in range(ce.size):
-        a = v[l] + hh * (f[l] + fd[l]) * inv_mass[l]
-        b = v[l + 1] + hh * (f[l + 1] + fd[l + 1]) * inv_mass[l + 1]
-        cl[l] = ce[l] * (a - b)
-    _gather(cl, fd)
+def _predict_chain(v, f, inv_mass, hh, ce, vstar):
+    """Predicted closing velocities of a plain chain with its dashpot, ``v* = v + hh (f
+    + fd_h)/m`` [m/s], fd_h the dashpot at v (for the closing kick's trapezoid in the
+    velocity).
+
+    fd_h is formed where it is used, ``fd_h,i = c_(i-1) - c_i``, as :func:`_dash_chain`
+    forms it: the same numbers as evaluating it into an array first, one pass fewer
+    (and the closing kick's dashpot from vstar by :func:`_dash_chain`, one more fewer
+    than a link pass and a gather). Needs at least one link.
+    """
+    L = ce.size
+    vstar[0] = v[0] + hh * (f[0] + -(ce[0] * (v[0] - v[1]))) * inv_mass[0]
+    for i in range(1, L):
+        fh = ce[i - 1] * (v[i - 1] - v[i]) - ce[i] * (v[i] - v[i + 1])
+        vstar[i] = v[i] + hh * (f[i] + fh) * inv_mass[i]
+    vstar[L] = v[L] + hh * (f[L] + ce[L - 1] * (v[L - 1] - v[L])) * inv_mass[L]
 
 
 @nb.njit(cache=True, inline="always")
-def _dash_chain(v, ce, cl, fd):
+def _dash_chain(v, ce, fd):
     """Dashpot forces of a plain chain on its bodies, ``fd_i = c_(i-1) - c_i`` with the
     link forces ``c_l = ce[l] (v_l - v_(l+1))`` (the same sums, in the same order, as
-    :func:`_dashpot`'s scatter, which is not SIMD code)."""
-    for l in range(ce.size):
-        cl[l] = ce[l] * (v[l] - v[l + 1])
-    _gather(cl, fd)
+    :func:`_dashpot`'s scatter, which is not SIMD code), in one pass over the bodies:
+    each c is formed twice, which is cheaper than storing and gathering it. Needs at
+    least one link."""
+    L = ce.size
+    fd[0] = -(ce[0] * (v[0] - v[1]))
+    for i in range(1, L):
+        fd[i] = ce[i - 1] * (v[i - 1] - v[i]) - ce[i] * (v[i] - v[i + 1])
+    fd[L] = ce[L - 1] * (v[L - 1] - v[L])
 
 
 @nb.njit(cache=True, inline="always")
@@ -611,9 +626,9 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     eK0 = K0 if layout == CHAIN_HERTZ else K0[:0]
     chain = layout == CHAIN_HERTZ or (layout == CHAIN and not by_kind)
     # a plain chain's dashpot: the coefficients of the closed links once per drift (the
-    # approach does not change until the next one), then three SIMD passes per substep
+    # approach does not change until the next one), then two SIMD passes per substep at
+    # the predicted closing velocities and one at the closing velocities
     ce = np.zeros(nl if (use_dash and chain) else 0)
-    cl = np.zeros(ce.size)
     # the next steps that record and that sample the energy (the multiples of every and
     # chk_every: counters, as an integer division per step, two of them, measured 25 ns
     # a step, a third of a 20-sphere chain's step)
@@ -632,11 +647,9 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     v[i] += kk * f[i] * inv_mass[i]
                     u[i] += h * v[i]
             else:
+                # the opening kick and the drift
                 _kick(v, f, fd, use_dash, inv_mass, mass, damp[sub], fric_h[sub], use_fric,
-                      use_onsite, hh, True, kin_idx, impulse, mb, acc, wb)
-                # drift (kinematic bodies move at their own constant velocity)
-                for i in range(nbod):
-                    u[i] += h * v[i]
+                      use_onsite, hh, True, kin_idx, impulse, mb, acc, wb, u, h)
                 if ce.size > 0 and layout != CHAIN_HERTZ:
                     _dash_coeff_chain(u, gap_eff, bond, dash, ce)
             if kin_idx.size > 0:
@@ -668,8 +681,8 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                 if use_ext:
                     for i in range(nbod):
                         f[i] += f_ext[i]
-                if use_dash:
-                    _dash_chain(v, ce, cl, fd)
+                # (the dashpot at these velocities is formed where the closing kick's
+                # prediction uses it, in _dash_chain_predicted)
             elif layout == CHAIN and not by_kind:
                 # plain chain of other or mixed kinds: by-kind loops, then gather
                 _each_force_chain(u, P, S, gap_l, seg, seg_kind, F, dmax, last)
@@ -677,8 +690,6 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                 if use_ext:
                     for i in range(nbod):
                         f[i] += f_ext[i]
-                if use_dash:
-                    _dash_chain(v, ce, cl, fd)
             else:
                 # any topology (and plain chains whose kinds interleave): by-kind loops
                 # that scatter onto the bodies
@@ -724,17 +735,21 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     # trapezoid in the velocity, for second order): predict it with the
                     # half-step dashpot force, then evaluate the dashpot there
                     if chain:
-                        _dash_chain_predicted(v, f, fd, inv_mass, hh, ce, cl)
+                        _predict_chain(v, f, inv_mass, hh, ce, vstar)
+                        _dash_chain(vstar, ce, fd)
                     else:
                         for i in range(nbod):
                             vstar[i] = v[i] + hh * (f[i] + fd[i]) * inv_mass[i]
                         _dashpot(u, vstar, left, right, bond, gap_eff, dash, fd)
+                # (forming fd in this kick's pass from vstar measured slower: with
+                # neighbours read, LLVM needs more alias checks than it makes and
+                # leaves the loop scalar)
                 _kick(v, f, fd, use_dash, inv_mass, mass, damp[sub], fric_h[sub], use_fric,
-                      use_onsite, hh, False, kin_idx, impulse, mb, acc, wb)
+                      use_onsite, hh, False, kin_idx, impulse, mb, acc, wb, u, 0.0)
                 if use_dash:
                     # the next opening kick uses the dashpot at the full-step velocity
                     if chain:
-                        _dash_chain(v, ce, cl, fd)
+                        _dash_chain(v, ce, fd)
                     else:
                         _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
         if fast:
