@@ -304,6 +304,36 @@ def test_three_force_layouts_integrate_alike(steel, extra):
         np.testing.assert_allclose(other, vs[0], rtol=0, atol=1e-13)
 
 
+def test_chain_dashpot_matches_the_general_scatter(steel):
+    """The plain chain's dashpot passes (the prediction formed inside one pass, the
+    dashpot at a velocity as one pass over the bodies) against the general layout's
+    scatter, for both chain layouts: the same sums in the same order (measured: the
+    all-Hertz chain bitwise equal; with link 5 a general power law, whose chain loop
+    takes the SIMD power, velocities within 6.9e-18 m/s of 0.3, dissipated work
+    equal)."""
+    from granular.numerics import kernel
+
+    for n, mixed in ((80, False), (80, True)):
+        s = sphere_chain(steel, n, R, V0, wall=True, dashpot=np.linspace(5.0, 60.0, n + 1))
+        if mixed:  # a general power law on link 5: the called chain loop
+            s = s.with_laws([power_law(s.law(l).K, 1.5) if l != 5 else
+                             Law("power", (s.law(l).K, 1.5)) for l in range(s.n_links)])
+        layout = kernel.link_layout(s.left, s.right, s.kind, s.n_bodies)
+        assert layout == (kernel.CHAIN if mixed else kernel.CHAIN_HERTZ)
+        # the same chain beside a free two-sphere chain: the general layout
+        batch, bsl, _ = concatenate([s, sphere_chain(steel, 2, R, 0.0)])
+        assert kernel.link_layout(batch.left, batch.right, batch.kind, batch.n_bodies) == \
+            kernel.GENERAL
+        num = Numerics(dt=2e-8, energy_tolerance=1.0)
+        rec = Record(fields=("velocity",))
+        a = run(s, 2e-4, rec, num)
+        b = run(batch, 2e-4, rec, num)
+        np.testing.assert_allclose(a.velocity, b.velocity[:, bsl[0]], rtol=0, atol=1e-13)
+        np.testing.assert_allclose(a.impulse, b.impulse[bsl[0]], rtol=1e-12, atol=1e-300)
+        np.testing.assert_allclose(a.energy[:, 3], b.member_energy[:, 0, 3], rtol=1e-12,
+                                   atol=1e-300)
+
+
 def _end_velocity_errors(s, T, safeties):
     ref = run_reference(s, T, rtol=1e-12, t_eval=np.array([T]))
     v_ref = ref.sol.y[s.n_bodies:, -1]
