@@ -17,6 +17,9 @@ from tests.regression import gate
 
 REPO = gate.REPO
 ARTIFACTS = REPO / "test-artifacts"
+#: the whole CI configuration from clean: about 7 min on an idle 2-core machine; the
+#: limit leaves room for a loaded one (CI allows 90 min in all)
+CI_RUN_TIMEOUT = 2400.0
 
 
 def smk(workdir: Path, *args: str, check: bool = True, src: Path | None = None,
@@ -53,12 +56,16 @@ def clone_run(run_dir: Path, dest: Path) -> Path:
 
 @pytest.fixture(scope="session")
 def ci_run(tmp_path_factory) -> Path:
-    """The CI configuration built once from a clean scratch copy; its wall time is
-    written to test-artifacts/ci_pipeline_time.txt."""
+    """The CI configuration built once from a clean scratch copy (no results; numba's
+    cache as the repository has it); its wall time is written to
+    test-artifacts/ci_pipeline_time.txt. Afterwards the code numba compiled for the
+    run goes into the repository's own ``__pycache__`` folders, so that later scratch
+    copies and the in-process tests start warm (gate.copy_numba_cache)."""
     work = gate.scratch_copy(tmp_path_factory.mktemp("ci_run"))
     t0 = time.perf_counter()
-    smk(work, "--cores", "2")
+    smk(work, "--cores", "2", timeout=CI_RUN_TIMEOUT)
     elapsed = time.perf_counter() - t0
+    gate.copy_numba_cache(work / "src", REPO / "src")
     ARTIFACTS.mkdir(exist_ok=True)
     (ARTIFACTS / "ci_pipeline_time.txt").write_text(
         f"CI configuration, every chapter, from clean, --cores 2: {elapsed:.1f} s\n")

@@ -6,31 +6,20 @@ config stops the workflow before any job with the key and the allowed range.
 """
 
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
 
+from tests.regression import gate
+
 REPO = Path(__file__).resolve().parents[2]
-
-
-def _files() -> list[str]:
-    out = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=REPO,
-                         capture_output=True, text=True, check=True).stdout.split()
-    return [f for f in out if not f.startswith("results/")]
 
 
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
-    root = tmp_path_factory.mktemp("pipeline")
-    for rel in _files():
-        src = REPO / rel
-        if src.is_file():
-            dst = root / rel
-            dst.parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, dst)
-    return root
+    # the repository's files without results, numba's cache as the repository has it
+    return gate.scratch_copy(tmp_path_factory.mktemp("pipeline"))
 
 
 def _smk(workdir, *args, check=True):

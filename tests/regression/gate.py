@@ -150,7 +150,8 @@ def write_golden(values: dict[str, float], path: Path = GOLDEN) -> None:
 # ----------------------------------------------------------------------------- run
 def scratch_copy(dest: Path, repo: Path = REPO) -> Path:
     """Copy the repository's tracked and untracked-but-not-ignored files to ``dest``
-    (no ``results/``, no ``.snakemake/``)."""
+    (no ``results/``, no ``.snakemake/``), and numba's compiled code where the
+    repository has it (:func:`copy_numba_cache`)."""
     files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=repo,
                            capture_output=True, text=True, check=True).stdout.split()
     for rel in files:
@@ -160,7 +161,38 @@ def scratch_copy(dest: Path, repo: Path = REPO) -> Path:
         dst = dest / rel
         dst.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(src, dst)
+    copy_numba_cache(repo / "src", dest / "src")
     return dest
+
+
+#: numba's cache files in a package's ``__pycache__`` folders (index, compiled code)
+#: and the registry's fingerprint beside them (granular.laws.registry.fingerprint)
+NUMBA_CACHE_FILES = ("*.nbi", "*.nbc", "granular-kernel-registry.sha256")
+
+
+def copy_numba_cache(src_root: Path, dest_root: Path) -> int:
+    """Copy numba's cache of the package under ``src_root`` to the same folders under
+    ``dest_root``; returns how many files were copied.
+
+    numba keys a cached function on its source file's modification time and size, not
+    on its path, and :func:`scratch_copy` keeps both (``copy2``), so a scratch copy can
+    use the code compiled for the original: a cold compile of the kernel takes about a
+    minute of a core (61 s measured beside other jobs, 1.6 s warm), and every scratch
+    pipeline paid it again, in every job that started before the first had written its
+    cache. numba still checks each entry against the copy's sources, so a file that
+    differs compiles afresh.
+    """
+    n = 0
+    for cache in src_root.rglob("__pycache__"):
+        target = dest_root / cache.relative_to(src_root)
+        if not target.parent.is_dir():
+            continue
+        for pattern in NUMBA_CACHE_FILES:
+            for f in cache.glob(pattern):
+                target.mkdir(exist_ok=True)
+                shutil.copy2(f, target / f.name)
+                n += 1
+    return n
 
 
 def ci_command(*targets: str, cores: int = 2) -> list[str]:
