@@ -259,7 +259,7 @@ def stability_limit(s: System, d: np.ndarray, soft_floor: bool = True,
 
     See :func:`granular.numerics.kernel.stability_dt`; with a dashpot the limit is
     ``2 / (w_max + lam_c)``, ``lam_c = max_i inv_mass_i sum_l 2 c_l``. ``links``: the
-    link arrays if already built (their state is used; ``state`` then must be None).
+    link arrays if already built (with their own state, or ``state`` if given).
     """
     inv_m = s.inv_mass if inv_mass is None else inv_mass
     if links is None:

@@ -682,7 +682,7 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     for i in range(nbod):
                         f[i] += f_ext[i]
                 # (the dashpot at these velocities is formed where the closing kick's
-                # prediction uses it, in _dash_chain_predicted)
+                # prediction uses it, in _predict_chain)
             elif layout == CHAIN and not by_kind:
                 # plain chain of other or mixed kinds: by-kind loops, then gather
                 _each_force_chain(u, P, S, gap_l, seg, seg_kind, F, dmax, last)
