@@ -472,13 +472,22 @@ BIG_WRITE_SCENE = {**GOOD, "particles": [{**GOOD["particles"][0], "count": 200}]
                    "record": {"series": ["velocity", "contact_force", "displacement"]}}
 
 
+def _sigint_default() -> None:
+    """Run in the child before exec: SIGINT to its default disposition. A shell without
+    job control starts background jobs with SIGINT ignored, the ignore is inherited,
+    and Python then installs no KeyboardInterrupt handler: pytest launched with ``&``
+    from a script made the CLI sleep through the test's SIGINT (exit 0)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _spawn_on_tty(args: list[str], cwd: Path) -> tuple[subprocess.Popen, int]:
     """The CLI with stderr on a pseudo-terminal (so it draws its progress line)."""
     import pty
 
     master, slave = pty.openpty()
     p = subprocess.Popen([sys.executable, "-m", "granular.cli", *args], cwd=cwd, env=_env(),
-                         stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave)
+                         stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave,
+                         preexec_fn=_sigint_default)
     os.close(slave)
     return p, master
 
@@ -565,7 +574,7 @@ def _start_big_write(folder: Path, pipe: int) -> subprocess.Popen:
     (folder / "out.nc").write_bytes(PREVIOUS)
     return subprocess.Popen([sys.executable, "-m", "granular.cli", "run", "big.yaml", "-o",
                              "out.nc"], cwd=folder, env=_env(), stdin=subprocess.DEVNULL,
-                            stdout=pipe, stderr=pipe)
+                            stdout=pipe, stderr=pipe, preexec_fn=_sigint_default)
 
 
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
@@ -617,7 +626,8 @@ def test_interrupt_at_any_moment_of_start_up_is_one_line(tmp_path):
     def trial(delay: float) -> tuple[int, str]:
         p = subprocess.Popen([sys.executable, "-m", "granular.cli", "check", "s.yaml"],
                              cwd=tmp_path, env=_env(), stdin=subprocess.DEVNULL,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             preexec_fn=_sigint_default)
         time.sleep(delay)
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=60)
