@@ -7,10 +7,10 @@ up to 50 % from one call to the next (other tenants of the host; benchmarks/resu
 so a ratio of two best-of-N figures taken minutes apart can land on either side of a
 2x target. Here every round times the plain loaded Hertz chain and each variant back
 to back in one process (the kernel's own timer, ``RunResult.wall_time``; nothing
-recorded, the energy sampled 10 times, 3000 steps of a chain of N = 2000 between two
-walls, every contact compressed by 1 um, random motion of 1 mm/s), and the ratio of
-the round is variant time over Hertz time. Reported: the median ratio, its quartiles
-and the ratio of the best times, for
+recorded, the energy sampled 10 times, 3000 steps of bench_kernel.py's loaded chain:
+N = 2000 between two walls, every contact compressed by 1 um, random motion of
+1 mm/s), and the ratio of the round is variant time over Hertz time. Reported: the
+median ratio, its quartiles and the ratio of the best times, for
 
 * Palmgren (n = 10/9) and the general power law (n = 1.6) against Hertz (target <= 2);
 * the optional terms switched on with zero coefficients (external force, guide
@@ -28,39 +28,24 @@ import time
 from pathlib import Path
 
 import numpy as np
+from bench_kernel import loaded_chain  # the loaded chain of the kernel benchmark
 
-from granular.core.materials import load_materials
-from granular.core.system import System
 from granular.numerics.integrate import Numerics, Record, run
-from granular.scene.chains import sphere_chain
 
 HERE = Path(__file__).resolve().parent
 STEPS = 3000
 T = 1e-3  # simulated time [s] of each call
 
 
-def loaded(n: int, exponent: float) -> System:
-    """n steel spheres (2R = 20 mm) between two walls, every contact compressed by 1 um,
-    random velocities of 1 mm/s (seed 1)."""
-    s = sphere_chain(load_materials()["steel_t2"], n, 0.01, 0.0, wall=True,
-                     exponent=exponent)
-    s.mass[0] = np.inf
-    u0 = (s.n_links - np.arange(s.n_bodies)) * 1e-6
-    u0[-1] = 0.0
-    v0 = np.random.default_rng(1).normal(0.0, 1e-3, s.n_bodies)
-    v0[0] = v0[-1] = 0.0
-    return s.with_initial(u0, v0)
-
-
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=30)
     args = ap.parse_args()
-    base = loaded(2000, 1.5)
+    base = loaded_chain(2000)
     nb, nl = base.n_bodies, base.n_links
     variants = {
-        "Palmgren n = 10/9 (against Hertz)": loaded(2000, 10 / 9),
-        "power n = 1.6 (against Hertz)": loaded(2000, 1.6),
+        "Palmgren n = 10/9 (against Hertz)": loaded_chain(2000, 10 / 9),
+        "power n = 1.6 (against Hertz)": loaded_chain(2000, 1.6),
         "external force (against the plain chain)": dataclasses.replace(
             base, f_ext=np.zeros(nb)),
         "guide friction": dataclasses.replace(base, friction_acc=np.zeros(nb)),
