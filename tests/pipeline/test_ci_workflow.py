@@ -60,6 +60,43 @@ def test_gate_table_names_what_moved():
     assert "+1.000e-02" in text and "lost" in text and "added" in text
 
 
+def _study(results: Path, target: str, name: str, ds: xr.Dataset) -> None:
+    (results / target).mkdir(parents=True, exist_ok=True)
+    ds.to_netcdf(results / target / f"{name}.nc")
+
+
+def test_gate_tolerances_follow_the_variable_and_the_adaptive_points(tmp_path):
+    """The looser tolerances of gate.TOLERANCES apply where they are declared and
+    nowhere else: a numerics error to within the reference's bound (its dataset's
+    reference_max_check), an adaptive point within a factor of 100, an energy error to
+    1e-3 of itself; a chapter number still at 1e-6."""
+    def results(err_fixed: float, err_scipy: float, energy: float, speed: float) -> Path:
+        out = tmp_path / f"r{len(list(tmp_path.iterdir()))}"
+        _study(out, "numerics", "scene", xr.Dataset(
+            {"max_error": (("point",), [err_fixed, err_scipy]),
+             "energy_error": ((), energy)},
+            coords={"adaptive": (("point",), [False, True])},
+            attrs={"reference_max_check": 1e-8}))
+        _study(out, "ch1", "study", xr.Dataset({"V": ((), speed)}))
+        return out
+
+    tol: dict = {}
+    golden = gate.collect(results(3e-7, 1e-5, 1e-7, 500.0), tol)
+    assert tol == {"numerics/scene:max_error[0]": (gate.RTOL, 1e-8),
+                   "numerics/scene:max_error[1]": (gate.ADAPTIVE_RTOL, 1e-8),
+                   "numerics/scene:energy_error": (1e-3, 0.0)}
+
+    def moved(*args: float) -> list[str]:
+        t: dict = {}
+        new = gate.collect(results(*args), t)
+        return [r[0] for r in gate.compare(new, golden, tolerances=t)]
+
+    assert moved(3e-7 + 9e-9, 1e-5 * 40, 1e-7 * (1 + 9e-4), 500.0 * (1 + 9e-7)) == []
+    assert moved(3e-7 + 2e-8, 1e-5 * 200, 1e-7 * (1 + 2e-3), 500.0 * (1 + 2e-6)) == [
+        "ch1/study:V", "numerics/scene:energy_error", "numerics/scene:max_error[0]",
+        "numerics/scene:max_error[1]"]
+
+
 def _set_modulus(workdir: Path, name: str, factor: float) -> float:
     path = workdir / "config" / "materials.yaml"
     old = float(yaml.safe_load(path.read_text())[name]["E"])

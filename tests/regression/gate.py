@@ -12,8 +12,9 @@ sweeps. This gate collects from its ``results/``
   (the numerics study's CPU times) are left out;
 
 and compares them with ``tests/regression/golden/pipeline_ci.json``: equal within
-:data:`RTOL` relative (NaN equals NaN), no key added or lost. A failure prints a table
-of what moved.
+:data:`RTOL` relative (NaN equals NaN), no key added or lost, except the quantities of
+:data:`TOLERANCES`, which repeat only roughly on another CPU and are compared within
+the tolerance given there with its reason. A failure prints a table of what moved.
 
 Update the goldens after an intended change (one command; review ``git diff``)::
 
@@ -27,6 +28,7 @@ table of what changed.
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
 import math
 import os
@@ -34,6 +36,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +48,82 @@ GOLDEN = Path(__file__).resolve().parent / "golden" / "pipeline_ci.json"
 CI_CONFIGS = sorted((REPO / ".test" / "config").glob("*.yaml"))
 RTOL = 1e-6
 MAX_ELEMENTS = 64
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """How closely a gated number must repeat: ``|new - old| <= max(rtol * max(|new|,
+    |old|), atol)``.
+
+    Attributes
+    ----------
+    rtol : float
+        Relative tolerance.
+    atol : float
+        Absolute floor, in the variable's units.
+    atol_attr : str, optional
+        Take the floor from this attribute of the dataset instead (a bound the study
+        itself states).
+    adaptive_rtol : float, optional
+        Relative tolerance of the elements where the dataset's boolean coordinate
+        ``adaptive`` (on the variable's dimensions) is true.
+    """
+
+    rtol: float = RTOL
+    atol: float = 0.0
+    atol_attr: str | None = None
+    adaptive_rtol: float | None = None
+
+
+#: Points of an adaptive method (scipy's solve_ivp): within a factor of 100, a check
+#: for gross failure only. Their controller accepts or rejects a step on the last
+#: bits of the right-hand side, which numpy's SIMD kernels round differently on
+#: different CPUs (and LSODA switches between its stiff and non-stiff methods on
+#: them). Measured between two hosts (AMD EPYC of 12-15 and of 12-19): step counts
+#: 0.2-9 %, values up to 1.5e-4, errors up to a factor 47 (LSODA, ch5_batch).
+ADAPTIVE_RTOL = 0.99
+
+#: The quantities that repeat only roughly across CPUs, as ``(pattern, tolerance,
+#: why)``; the pattern is matched (fnmatch) against ``<target>/<study>:<variable>``,
+#: the first match wins. Every entry was measured moving between two hosts (12-15
+#: and 12-19, the largest move in the reason); all other numbers are gated at RTOL.
+TOLERANCES: tuple[tuple[str, Tolerance, str], ...] = (
+    ("*:*energy_error", Tolerance(rtol=1e-3),
+     "a relative energy drift of 1e-10 to 1e-6: the difference of two nearly equal "
+     "sums, whose last bits are round-off (moved 4.5e-5 of itself)"),
+    ("numerics/*:reference_check", Tolerance(atol_attr="reference_max_check"),
+     "the reference's own convergence check, 1e-14 to 3e-9: round-off; it only has "
+     "to stay below the bound the study accepted it under (moved x4)"),
+    ("numerics/*:default_*error", Tolerance(atol_attr="reference_max_check"),
+     "a relative error against the reference is known to within the reference's "
+     "accuracy (moved 7.7e-4 of itself, 2e-10 absolute)"),
+    ("numerics/*:*error", Tolerance(atol_attr="reference_max_check",
+                                    adaptive_rtol=ADAPTIVE_RTOL),
+     "as default_error; scipy's points: ADAPTIVE_RTOL (moved x47)"),
+    ("numerics/*:value", Tolerance(adaptive_rtol=ADAPTIVE_RTOL),
+     "scipy's points: ADAPTIVE_RTOL (moved 1.5e-4)"),
+    ("numerics/*:work", Tolerance(adaptive_rtol=ADAPTIVE_RTOL),
+     "scipy's right-hand-side calls: ADAPTIVE_RTOL (moved 9 %)"),
+    ("numerics/*:order", Tolerance(rtol=0.1),
+     "a fitted slope over the errors above 100 x the reference check, whose points "
+     "change with the check (moved 3.9 %)"),
+    ("numerics/*:order_points", Tolerance(atol=1.0),
+     "the number of those points (moved by 1)"),
+    ("ch4_hc/*:optimum_err", Tolerance(rtol=1e-3),
+     "a fit's standard error from its residuals (moved 4.7e-5)"),
+    ("ch5/*:F_max", Tolerance(rtol=0.5),
+     "the largest force of a 20 ms run at a contact, reached in late collisions that "
+     "amplify round-off (moved 15 %; the first-hump forces F_first agree to 1e-11)"),
+    ("ch5/*:alpha_max", Tolerance(rtol=0.5), "ratios of F_max (moved 18 %)"),
+)
+
+
+def tolerance_of(name: str) -> Tolerance:
+    """The :class:`Tolerance` of a ``<target>/<study>:<variable>`` name."""
+    for pattern, tol, _ in TOLERANCES:
+        if fnmatch.fnmatchcase(name, pattern):
+            return tol
+    return Tolerance()
 
 
 # ----------------------------------------------------------------------------- collect
@@ -61,8 +140,28 @@ def study_datasets(results: Path) -> list[Path]:
     return sorted(results.glob("*/*.nc"))
 
 
-def collect(results: Path) -> dict[str, float]:
-    """Every gated number of one pipeline run's ``results/`` folder."""
+def _element_tolerances(name: str, ds: xr.Dataset, var: xr.DataArray
+                        ) -> dict[str, tuple[float, float]]:
+    """``(rtol, atol)`` of every element of a gated variable (keys as :func:`_flat`)."""
+    tol = tolerance_of(name)
+    atol = tol.atol
+    if tol.atol_attr is not None:
+        atol = float(ds.attrs[tol.atol_attr])
+    rtol = np.full(var.shape, tol.rtol)
+    if tol.adaptive_rtol is not None and "adaptive" in ds.coords and set(
+            ds["adaptive"].dims) <= set(var.dims):
+        mask = ds["adaptive"].astype(bool).broadcast_like(var).transpose(*var.dims).values
+        rtol = np.where(mask, tol.adaptive_rtol, rtol)
+    return {k: (float(r), atol) for k, r in _flat(name, rtol).items()}
+
+
+def collect(results: Path, tolerances: dict[str, tuple[float, float]] | None = None
+            ) -> dict[str, float]:
+    """Every gated number of one pipeline run's ``results/`` folder.
+
+    ``tolerances``, if given, is filled with the ``(rtol, atol)`` of every key whose
+    tolerance is not the default ``(RTOL, 0)`` (:data:`TOLERANCES`).
+    """
     out: dict[str, float] = {}
     # every target's folder (ch*, contact_laws, numerics, ...): figures/, tables/,
     # logs/ and report/ hold no values files or datasets
@@ -77,29 +176,36 @@ def collect(results: Path) -> dict[str, float]:
                 if var.attrs.get("nondeterministic"):
                     continue  # a measurement of the machine (CPU time), not a result
                 if var.size <= MAX_ELEMENTS and np.issubdtype(var.dtype, np.number):
-                    out.update(_flat(f"{nc.parent.name}/{nc.stem}:{name}", var.values))
+                    key = f"{nc.parent.name}/{nc.stem}:{name}"
+                    out.update(_flat(key, var.values))
+                    if tolerances is not None:
+                        tolerances.update({k: t for k, t in _element_tolerances(
+                            key, ds, var).items() if t != (RTOL, 0.0)})
     return out
 
 
 # ----------------------------------------------------------------------------- compare
-def _same(new: float, old: float, rtol: float) -> bool:
+def _same(new: float, old: float, rtol: float, atol: float = 0.0) -> bool:
     if math.isnan(new) or math.isnan(old):
         return math.isnan(new) and math.isnan(old)
-    return abs(new - old) <= rtol * max(abs(old), abs(new)) or new == old
+    return abs(new - old) <= max(rtol * max(abs(old), abs(new)), atol) or new == old
 
 
-def compare(new: dict[str, float], golden: dict[str, float], rtol: float = RTOL
+def compare(new: dict[str, float], golden: dict[str, float], rtol: float = RTOL,
+            tolerances: dict[str, tuple[float, float]] | None = None
             ) -> list[tuple[str, float | None, float | None, float | None]]:
     """Rows ``(key, golden, new, relative change)`` of every number that moved.
 
-    A key only in ``golden`` has ``new`` None (lost), one only in ``new`` has
-    ``golden`` None (added); the relative change is ``new / golden - 1`` where both
-    are finite and the golden is not zero.
+    Numbers are compared within ``rtol``, or the ``(rtol, atol)`` that ``tolerances``
+    gives their key (:func:`collect`). A key only in ``golden`` has ``new`` None
+    (lost), one only in ``new`` has ``golden`` None (added); the relative change is
+    ``new / golden - 1`` where both are finite and the golden is not zero.
     """
+    tolerances = tolerances or {}
     rows = []
     for key in sorted(set(new) | set(golden)):
         g, n = golden.get(key), new.get(key)
-        if g is not None and n is not None and _same(n, g, rtol):
+        if g is not None and n is not None and _same(n, g, *tolerances.get(key, (rtol,))):
             continue
         rel = None
         if g is not None and n is not None and g != 0 and math.isfinite(g) and math.isfinite(n):
@@ -128,15 +234,17 @@ def table(rows: list[tuple[str, float | None, float | None, float | None]],
 
 def check(results: Path, golden_path: Path = GOLDEN, rtol: float = RTOL) -> None:
     """Raise AssertionError with the table of :func:`compare` if anything moved."""
-    new = collect(results)
+    tol: dict[str, tuple[float, float]] = {}
+    new = collect(results, tol)
     if not new:
         raise AssertionError(f"no gated numbers under {results}: did the pipeline run?")
     golden = json.loads(golden_path.read_text())
-    rows = compare(new, golden, rtol)
+    rows = compare(new, golden, rtol, tol)
     if rows:
         raise AssertionError(
             f"regression gate: {len(rows)} of {len(golden)} golden numbers moved beyond "
-            f"{rtol:g} relative ({golden_path.name}; after an intended change run "
+            f"{rtol:g} relative (or their tolerance in gate.TOLERANCES) "
+            f"({golden_path.name}; after an intended change run "
             f"`python tests/regression/gate.py --update` and review the diff)\n"
             + table(rows))
 
@@ -226,6 +334,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--results", type=Path,
                     help="check an existing results/ folder of a CI-configuration run "
                          "instead of running it")
+    ap.add_argument("--golden", type=Path, default=GOLDEN,
+                    help="check against this golden file (default: %(default)s)")
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="granular-gate-") as tmp:
         if args.results:
@@ -234,8 +344,8 @@ def main(argv: list[str] | None = None) -> int:
             work = scratch_copy(Path(tmp))
             run_ci(work)
             results = work / "results"
-        new = collect(results)
         if args.update:
+            new = collect(results)
             old = json.loads(GOLDEN.read_text()) if GOLDEN.exists() else {}
             rows = compare(new, old)
             write_golden(new)
@@ -244,11 +354,12 @@ def main(argv: list[str] | None = None) -> int:
                 print(table(rows, limit=10**6))
             return 0
         try:
-            check(results)
+            check(results, args.golden)
         except AssertionError as exc:
             print(exc)
             return 1
-        print(f"regression gate: all {len(new)} numbers within {RTOL:g} of the goldens")
+        print(f"regression gate: all numbers within {RTOL:g} of {args.golden.name} (or "
+              "their tolerance in TOLERANCES)")
         return 0
 
 

@@ -647,6 +647,11 @@ def work_precision(cfg: dict, materials: dict[str, Material] | None = None,
         },
         coords={
             "method": (("point",), meth_arr.astype(str)),
+            # adaptive step-size control (scipy): its accept/reject decisions turn on
+            # the last bits of the right-hand side, so these points repeat only
+            # roughly on another CPU (the regression gate reads this)
+            "adaptive": (("point",), np.isin(meth_arr, SCIPY_METHODS),
+                         {"long_name": "the point's method chooses its own steps"}),
             "setting": (("point",), np.array([p["setting"] for p in points], dtype=float),
                         {"long_name": "safety (fixed-step: dt = dt_crit/safety) or rtol "
                                       "(scipy)"}),
@@ -662,6 +667,9 @@ def work_precision(cfg: dict, materials: dict[str, Material] | None = None,
         "n_members": len(case.systems), "n_bodies": int(sum(s.n_bodies for s in case.systems)),
         "reference_rtol": float(ref_cfg["rtol"]) if not stateful else np.nan,
         "reference_method": ref_name,
+        # the bound the reference was accepted under: every relative error above is
+        # known to within it
+        "reference_max_check": float(ref_cfg["max_check"]),
         "n_runs": P + 3,
         "note": "energy_error and stability_margin are the default run's (the sweep runs "
                 "are unchecked by design)",
