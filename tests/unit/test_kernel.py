@@ -1,5 +1,6 @@
 """The velocity-Verlet kernel against closed forms, conservation laws and DOP853."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -313,11 +314,14 @@ def test_chain_dashpot_matches_the_general_scatter(steel):
     equal)."""
     from granular.numerics import kernel
 
-    for n, mixed in ((80, False), (80, True)):
+    for n, mixed, ext in ((80, False, False), (80, True, False), (80, False, True),
+                          (80, True, True)):
         s = sphere_chain(steel, n, R, V0, wall=True, dashpot=np.linspace(5.0, 60.0, n + 1))
         if mixed:  # a general power law on link 5: the called chain loop
             s = s.with_laws([power_law(s.law(l).K, 1.5) if l != 5 else
                              Law("power", (s.law(l).K, 1.5)) for l in range(s.n_links)])
+        if ext:  # a constant force on every body, added in the gather's pass
+            s = dataclasses.replace(s, f_ext=np.linspace(0.0, 2.0, s.n_bodies))
         layout = kernel.link_layout(s.left, s.right, s.kind, s.n_bodies)
         assert layout == (kernel.CHAIN if mixed else kernel.CHAIN_HERTZ)
         # the same chain beside a free two-sphere chain: the general layout

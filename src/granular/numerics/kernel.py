@@ -272,7 +272,7 @@ def _hermite_max(y0, r0, y1, r1, h):
     return ymax, sx
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _kick(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric, use_onsite, h,
           first, kin_idx, impulse, member_b, acc, wb, u, h_drift):
     """Half-step kick with the velocity-dependent terms (and, in the opening half, the
@@ -298,6 +298,41 @@ def _kick(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric, use_onsite
     bodies is one long chain of dependent additions, which kept this loop at 2.4x the
     plain chain's cost; with a store per body it is SIMD code.
     """
+    if use_dash and not (use_fric or use_onsite):
+        # the dashpot alone (Chapter 1's shocks): the general loop without its
+        # friction and on-site terms, the same numbers (vd = v0 and v2 = v1 make its
+        # mass term an exact zero), here in the step loop itself (this function is
+        # inlined, and wb is the step loop's own copy), where LLVM compiles it better
+        # than as a call: the dashpot chain went from 2.18-2.31 to 1.73-1.91 times
+        # the plain chain (two runs each, 30 rounds, N = 2000). The general loop
+        # stays a call: inlined, it made guide friction 1.94-1.99 times (1.61 called).
+        if first:
+            for i in range(v.size):
+                v0 = v[i]
+                v2 = v0 + h * (f[i] + fd[i]) * inv_mass[i]
+                wb[i] -= h * fd[i] * (0.5 * (v0 + v2))
+                v[i] = v2
+                u[i] += h_drift * v2
+        else:
+            for i in range(v.size):
+                v0 = v[i]
+                v2 = v0 + h * (f[i] + fd[i]) * inv_mass[i]
+                wb[i] -= h * fd[i] * (0.5 * (v0 + v2))
+                v[i] = v2
+    else:
+        _kick_general(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric,
+                      use_onsite, h, first, wb, u, h_drift)
+    if use_dash:
+        for k in range(kin_idx.size):
+            ik = kin_idx[k]
+            impulse[ik] += h * fd[ik]
+            acc[member_b[ik], 1] -= h * fd[ik] * v[ik]
+
+
+@nb.njit(cache=True)
+def _kick_general(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric, use_onsite,
+                  h, first, wb, u, h_drift):
+    """The loop of :func:`_kick` with every term."""
     for i in range(v.size):
         v0 = v[i]
         vd = v0 * damp[i] if (use_onsite and first) else v0
@@ -316,11 +351,6 @@ def _kick(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric, use_onsite
         if first:
             # kinematic bodies move at their own constant velocity
             u[i] += h_drift * v2
-    if use_dash:
-        for k in range(kin_idx.size):
-            ik = kin_idx[k]
-            impulse[ik] += h * fd[ik]
-            acc[member_b[ik], 1] -= h * fd[ik] * v[ik]
 
 
 @nb.njit(cache=True)
@@ -353,22 +383,37 @@ def _dash_coeff_chain(u, gap_eff, bond, dash, ce):
 
 
 @nb.njit(cache=True, inline="always")
-def _predict_chain(v, f, inv_mass, hh, ce, vstar):
-    """Predicted closing velocities of a plain chain with its dashpot, ``v* = v + hh (f
-    + fd_h)/m`` [m/s], fd_h the dashpot at v (for the closing kick's trapezoid in the
-    velocity).
+def _gather_predict_chain(F, f, f_ext, use_ext, v, inv_mass, hh, ce, vstar):
+    """Body forces of a plain chain, as :func:`_gather` and with the external force
+    when ``use_ext``, and in the same pass the predicted closing velocities ``v* = v +
+    hh (f + fd_h)/m`` [m/s], fd_h the dashpot at v (for the closing kick's trapezoid in
+    the velocity).
 
-    fd_h is formed where it is used, ``fd_h,i = c_(i-1) - c_i``, as :func:`_dash_chain`
-    forms it: the same numbers as evaluating it into an array first, one pass fewer
-    (and the closing kick's dashpot from vstar by :func:`_dash_chain`, one more fewer
-    than a link pass and a gather). Needs at least one link.
+    Nothing the prediction reads changes between the force evaluation and the closing
+    kick, so it shares the gather's pass. fd_h is formed where it is used, ``fd_h,i =
+    c_(i-1) - c_i``, as :func:`_dash_chain` forms it: the same numbers as evaluating
+    it into an array first, one pass fewer (and the closing kick's dashpot from vstar
+    by :func:`_dash_chain`, one more fewer than a link pass and a gather). Needs at
+    least one link.
     """
-    L = ce.size
-    vstar[0] = v[0] + hh * (f[0] + -(ce[0] * (v[0] - v[1]))) * inv_mass[0]
+    L = F.size
+    a = -F[0]
+    if use_ext:
+        a += f_ext[0]
+    f[0] = a
+    vstar[0] = v[0] + hh * (a + -(ce[0] * (v[0] - v[1]))) * inv_mass[0]
     for i in range(1, L):
+        a = F[i - 1] - F[i]
+        if use_ext:
+            a += f_ext[i]
+        f[i] = a
         fh = ce[i - 1] * (v[i - 1] - v[i]) - ce[i] * (v[i] - v[i + 1])
-        vstar[i] = v[i] + hh * (f[i] + fh) * inv_mass[i]
-    vstar[L] = v[L] + hh * (f[L] + ce[L - 1] * (v[L - 1] - v[L])) * inv_mass[L]
+        vstar[i] = v[i] + hh * (a + fh) * inv_mass[i]
+    a = F[L - 1]
+    if use_ext:
+        a += f_ext[L]
+    f[L] = a
+    vstar[L] = v[L] + hh * (a + ce[L - 1] * (v[L - 1] - v[L])) * inv_mass[L]
 
 
 @nb.njit(cache=True, inline="always")
@@ -515,8 +560,9 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
 
     Dissipative terms act inside the kicks (:func:`_kick`), which books the work they
     remove: on-site damping split symmetrically about the force kicks, the dashpot at
-    the opening velocity in the opening kick and at the (predicted) closing velocity in
-    the closing kick, both second order; Coulomb friction (non-smooth) is first order.
+    the (predicted) closing velocity in the closing kick and the same dashpot again in
+    the next opening kick (the run's first at the initial velocity), second order;
+    Coulomb friction (non-smooth) is first order.
     State-carrying links are committed after each full step: the drop of their energy
     function at the committed approach is booked as dissipated work.
 
@@ -561,7 +607,7 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     acc = W.acc
     pin = W.pin
     single = pin.size == 1  # one chain, not a batch
-    wb = W.wb
+    wb = W.wb.copy()  # (local too: the kicks' loops store into it)
     mb = Rc.member_b
     ml = Rc.member_l
     impulse = Pk.impulse
@@ -677,19 +723,25 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                 if last:
                     for l in range(nl):
                         dmax[l] = max(dmax[l], u[l] - u[l + 1] - gap[l])
-                _gather(F, f)
-                if use_ext:
-                    for i in range(nbod):
-                        f[i] += f_ext[i]
-                # (the dashpot at these velocities is formed where the closing kick's
-                # prediction uses it, in _predict_chain)
+                if ce.size > 0:
+                    # with the closing kick's predicted velocities (the dashpot at
+                    # these velocities is formed where the prediction uses it)
+                    _gather_predict_chain(F, f, f_ext, use_ext, v, inv_mass, hh, ce, vstar)
+                else:
+                    _gather(F, f)
+                    if use_ext:
+                        for i in range(nbod):
+                            f[i] += f_ext[i]
             elif layout == CHAIN and not by_kind:
                 # plain chain of other or mixed kinds: by-kind loops, then gather
                 _each_force_chain(u, P, S, gap_l, seg, seg_kind, F, dmax, last)
-                _gather(F, f)
-                if use_ext:
-                    for i in range(nbod):
-                        f[i] += f_ext[i]
+                if ce.size > 0:
+                    _gather_predict_chain(F, f, f_ext, use_ext, v, inv_mass, hh, ce, vstar)
+                else:
+                    _gather(F, f)
+                    if use_ext:
+                        for i in range(nbod):
+                            f[i] += f_ext[i]
             else:
                 # any topology (and plain chains whose kinds interleave): by-kind loops
                 # that scatter onto the bodies
@@ -735,7 +787,7 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                     # trapezoid in the velocity, for second order): predict it with the
                     # half-step dashpot force, then evaluate the dashpot there
                     if chain:
-                        _predict_chain(v, f, inv_mass, hh, ce, vstar)
+                        # (vstar was predicted in the force pass: _gather_predict_chain)
                         _dash_chain(vstar, ce, fd)
                     else:
                         for i in range(nbod):
@@ -746,12 +798,12 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                 # leaves the loop scalar)
                 _kick(v, f, fd, use_dash, inv_mass, mass, damp[sub], fric_h[sub], use_fric,
                       use_onsite, hh, False, kin_idx, impulse, mb, acc, wb, u, 0.0)
-                if use_dash:
-                    # the next opening kick uses the dashpot at the full-step velocity
-                    if chain:
-                        _dash_chain(v, ce, fd)
-                    else:
-                        _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
+                # The next opening kick uses this closing kick's dashpot, the one at the
+                # predicted velocity vstar, rather than the dashpot evaluated again at
+                # the new velocity: the two differ by c (v - vstar) = O(h^2), a
+                # velocity error of O(h^3) per kick, so the step stays second order
+                # (test_dashpot_on_a_bond_is_second_order measures it), and the
+                # dashpot's pass at the new velocity is saved.
         if fast:
             for i in range(nbod):
                 v[i] += pend * f[i] * inv_mass[i]
@@ -797,14 +849,14 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                              gap_l, seg, seg_kind, mb, ml, ke_m, pe_m, acc, wb, out_E, eK0)
             c += 1
             if not ok:
-                _keep(W, F, f, fd, r, c)
+                _keep(W, F, f, fd, wb, r, c)
                 return 1, step
-    _keep(W, F, f, fd, r, c)
+    _keep(W, F, f, fd, wb, r, c)
     return 0, step1
 
 
 @nb.njit(cache=True)
-def _keep(W, F, f, fd, r, c):
+def _keep(W, F, f, fd, wb, r, c):
     """Carry the working arrays and counters of a chunk over to the next."""
     # explicit loops: slice assignment costs numba ~2 s of compilation
     for i in range(F.size):
@@ -812,6 +864,7 @@ def _keep(W, F, f, fd, r, c):
     for i in range(f.size):
         W.f[i] = f[i]
         W.fd[i] = fd[i]
+        W.wb[i] = wb[i]
     W.cnt[0] = r
     W.cnt[1] = c
 
