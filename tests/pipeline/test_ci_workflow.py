@@ -221,13 +221,30 @@ def test_materials_through_params_give_the_numbers_of_the_default_table(ci_run):
     assert "os.environ" not in rules and "GRANULAR_MATERIALS" not in rules
 
 
+#: One dataset of every rule that writes datasets, the cheapest on the CI
+#: configuration (job times of 0.6-2.5 s; the rules' other datasets run the same code
+#: on other parameters). A second clean run of all 62 took 215 s of the suite.
+REPRO_DATASETS = ("ch1/solitary", "ch2/mechanics", "ch2/validation", "ch3/sensor",
+                  "ch4_hc/text_exponent", "ch4_kirigami/cells", "ch5/mass_modulus",
+                  "ch5/experiments", "ch5/two_mass", "contact_laws/tubes_steel_ch5",
+                  "contact_laws/mesh_study", "numerics/ch3_hertz")
+
+
 def test_two_clean_runs_give_bitwise_identical_data(ci_run, tmp_path):
+    """A second clean run of one dataset of every dataset-writing rule (and what they
+    need) gives bitwise-identical data variables and the same provenance."""
     work = gate.scratch_copy(tmp_path / "second")
-    datasets = sorted(p.relative_to(ci_run) for p in gate.study_datasets(ci_run / "results"))
+    every = sorted(p.relative_to(ci_run) for p in gate.study_datasets(ci_run / "results"))
     # chapters (ch1-3: 15, ch4_hc: 8, ch4_kirigami: 6, ch5: 14 maps and 3 studies),
     # contact_laws (8), numerics
-    assert len(datasets) == 54 + len(NUMERICS_SCENES)
-    smk(work, *map(str, datasets), "--cores", "2")
+    assert len(every) == 54 + len(NUMERICS_SCENES)
+    subset = [f"results/{d}.nc" for d in REPRO_DATASETS]
+    # the subset reaches every rule that the whole set of datasets needs
+    assert dry_jobs(ci_run, *subset, "--forceall").keys() == dry_jobs(
+        ci_run, *map(str, every), "--forceall").keys()
+    smk(work, *subset, "--cores", "2")
+    datasets = sorted(p.relative_to(work) for p in gate.study_datasets(work / "results"))
+    assert len(datasets) >= len(subset), datasets
     for rel in datasets:
         with xr.open_dataset(ci_run / rel) as a, xr.open_dataset(work / rel) as b:
             assert sorted(a.data_vars) == sorted(b.data_vars), rel

@@ -18,7 +18,7 @@ import xarray as xr
 from tests.regression import gate
 
 from . import slurm
-from .conftest import dry_jobs, smk
+from .conftest import dry_jobs
 
 PROFILE = "workflow/profiles/slurm"
 
@@ -39,10 +39,17 @@ def test_profile_dry_run(ci_run):
     assert jobs["ch3_study"] == 3 and jobs["ch3_table"] == 4, jobs
 
 
+#: Chapter 3's studies and one of its tables: both kinds of job (a study's sweep and a
+#: short job that reads it; the figures are short jobs of the same kind, and each job
+#: costs the scheduler's polling, so the whole target took 157 s of the suite)
+SLURM_TARGETS = ("results/ch3/sensor.nc", "results/ch3/groups.nc", "results/ch3/decay.nc",
+                 "results/tables/ch3/table3.csv")
+
+
 def test_ch3_on_slurm_matches_the_local_run(ci_run, cluster, tmp_path):
     work = gate.scratch_copy(tmp_path / "slurm_run")
     env = dict(gate.pipeline_env(), SLURM_CONF=cluster.env["SLURM_CONF"])
-    cmd = [sys.executable, "-m", "snakemake", "ch3", "--profile", PROFILE,
+    cmd = [sys.executable, "-m", "snakemake", *SLURM_TARGETS, "--profile", PROFILE,
            "--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks",
            "5", "--slurm-no-account", "--slurm-keep-successful-logs", "--configfile",
            *[str(c.relative_to(gate.REPO)) for c in gate.CI_CONFIGS]]
@@ -60,4 +67,4 @@ def test_ch3_on_slurm_matches_the_local_run(ci_run, cluster, tmp_path):
                 np.testing.assert_array_equal(a[name].values, b[name].values)
     # the table stage ran too, with the dissertation's numbers
     assert (work / "results" / "tables" / "ch3" / "table3.csv").stat().st_size > 0
-    assert smk(work, "ch3", "-n", "--cores", "2").returncode == 0
+    assert dry_jobs(work, *SLURM_TARGETS) == {}  # nothing left to do
