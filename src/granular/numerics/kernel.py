@@ -723,25 +723,9 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                 if last:
                     for l in range(nl):
                         dmax[l] = max(dmax[l], u[l] - u[l + 1] - gap[l])
-                if ce.size > 0:
-                    # with the closing kick's predicted velocities (the dashpot at
-                    # these velocities is formed where the prediction uses it)
-                    _gather_predict_chain(F, f, f_ext, use_ext, v, inv_mass, hh, ce, vstar)
-                else:
-                    _gather(F, f)
-                    if use_ext:
-                        for i in range(nbod):
-                            f[i] += f_ext[i]
             elif layout == CHAIN and not by_kind:
-                # plain chain of other or mixed kinds: by-kind loops, then gather
+                # plain chain of other or mixed kinds: by-kind loops (gathered below)
                 _each_force_chain(u, P, S, gap_l, seg, seg_kind, F, dmax, last)
-                if ce.size > 0:
-                    _gather_predict_chain(F, f, f_ext, use_ext, v, inv_mass, hh, ce, vstar)
-                else:
-                    _gather(F, f)
-                    if use_ext:
-                        for i in range(nbod):
-                            f[i] += f_ext[i]
             else:
                 # any topology (and plain chains whose kinds interleave): by-kind loops
                 # that scatter onto the bodies
@@ -759,6 +743,17 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                                         dmax, last)
                 if use_dash:
                     _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
+            if chain:
+                # a plain chain's body forces from its link forces
+                if ce.size > 0:
+                    # with the closing kick's predicted velocities (the dashpot at
+                    # these velocities is formed where the prediction uses it)
+                    _gather_predict_chain(F, f, f_ext, use_ext, v, inv_mass, hh, ce, vstar)
+                else:
+                    _gather(F, f)
+                    if use_ext:
+                        for i in range(nbod):
+                            f[i] += f_ext[i]
             if kin_idx.size > 0:
                 # input work of the kinematic bodies, trapezoidal in their power
                 if single:
