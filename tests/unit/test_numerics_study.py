@@ -218,3 +218,14 @@ def test_ch5_map_form_builds_the_chapters_members_and_refuses_tubes():
                                 "map": {"layers": 1, "r_over_t": [4]}}}
     with pytest.raises(SceneError, match="ch5_map.map.r_over_t"):
         wp.case_of("t", bad)
+    # the reference form: each member integrated on its own, the same as a run of
+    # that member alone
+    from granular.numerics.reference import run_reference
+
+    pk, pt, nfev = wp.run_scipy(case, "DOP853", 1e-8, per_member=True)
+    for m, s in enumerate(case.systems):
+        r = run_reference(s, case.duration, links=case.links, rtol=1e-8)
+        np.testing.assert_array_equal(pk[m], r.peak_force)
+        np.testing.assert_array_equal(pt[m], r.peak_force_time)
+    joined = wp.run_scipy(case, "DOP853", 1e-8)[0]
+    assert pk.shape == joined.shape == (2, 2)

@@ -174,7 +174,8 @@ def cheapest(*args) -> pd.DataFrame:
         if str(r["cheapest"]).startswith("DEFAULT") else np.nan for r in rows]
     note = ("Error: the largest relative error over the scene's observables (peak contact "
             "forces, arrival times = times of the force maxima, wave speed, transmission) "
-            "against DOP853 at rtol 1e-13 (checked against rtol 1e-12; scenes with "
+            "against DOP853 at rtol 1e-13 (a batch: each member on its own; checked "
+            "against rtol 1e-12; scenes with "
             "state-carrying links, the kirigami cells, against velocity Verlet at the "
             "smaller step its dataset names, 32 times below the default: scipy cannot "
             "integrate them). "

@@ -458,10 +458,16 @@ def run_fixed(case: Case, num: Numerics, check: bool = False
     return pk, pt, res, min(r.dt for r in res)
 
 
-def run_scipy(case: Case, method: str, rtol: float
+def run_scipy(case: Case, method: str, rtol: float, per_member: bool = False
               ) -> tuple[np.ndarray, np.ndarray, int]:
-    """Peaks of a ``solve_ivp`` run of a case (a batch as one joined system):
-    (peak (M, k), time (M, k), right-hand-side calls)."""
+    """Peaks of a ``solve_ivp`` run of a case (a batch as one joined system, or with
+    ``per_member`` each member on its own): (peak (M, k), time (M, k), right-hand-side
+    calls)."""
+    if case.batch and per_member:
+        rs = [run_reference(s, case.duration, links=case.links, rtol=rtol, method=method)
+              for s in case.systems]
+        return (np.array([r.peak_force for r in rs]),
+                np.array([r.peak_force_time for r in rs]), sum(r.nfev for r in rs))
     if case.batch:
         joined, _, lsl = concatenate(case.systems)
         links = [sl.start + l for sl in lsl for l in case.links]
@@ -531,9 +537,16 @@ def work_precision(cfg: dict, materials: dict[str, Material] | None = None,
         ref_name = f"velocity Verlet at safety {hi:g}"
         check_name = f"safety {lo_s:g}"
     else:
-        rk, rt, _ = run_scipy(case, "DOP853", float(ref_cfg["rtol"]))
-        ck, ct, _ = run_scipy(case, "DOP853", float(ref_cfg["check_rtol"]))
-        ref_name = f"DOP853 at rtol {float(ref_cfg['rtol']):g}"
+        # a batch's reference integrates each member on its own: solve_ivp's error
+        # norm is an RMS over the whole state, so in the joined system one member's
+        # error can grow while the others' are small (Chapter 5's batch of four:
+        # rtol 1e-12 against 1e-13 differed by 7.6e-8 in a member's peak force
+        # joined, 4.2e-9 at most member by member; the joined rtol 1e-13 run was
+        # within 6.4e-9 of the members' own)
+        rk, rt, _ = run_scipy(case, "DOP853", float(ref_cfg["rtol"]), per_member=True)
+        ck, ct, _ = run_scipy(case, "DOP853", float(ref_cfg["check_rtol"]), per_member=True)
+        ref_name = f"DOP853 at rtol {float(ref_cfg['rtol']):g}" + (
+            ", each member on its own" if case.batch else "")
         check_name = f"rtol {float(ref_cfg['check_rtol']):g}"
     # reference, and its convergence check
     ref = observables(case, rk, rt)
