@@ -117,6 +117,39 @@ def test_work_precision_of_the_hertz_chain():
     assert "order 4" in rows[1]["cheapest"] or "order 2" in rows[1]["cheapest"]
 
 
+def test_a_scipy_point_that_scipy_cannot_finish_is_a_gap_with_its_reason(monkeypatch,
+                                                                          tmp_path):
+    """solve_ivp stopping with an error at one point (seen: LSODA's event location at
+    rtol 1e-4) leaves that point without numbers, names it in the dataset, and the
+    study, its figure and its table go on."""
+    from granular.numerics import reference
+
+    real = wp.run_reference
+
+    def flaky(s, duration, method="DOP853", rtol=1e-12, **kw):
+        if method == "LSODA":
+            raise reference.SolveIvpFailed(
+                f"solve_ivp LSODA at rtol {rtol:g} failed: f(a) and f(b) must have "
+                "different signs")
+        return real(s, duration, method=method, rtol=rtol, **kw)
+
+    monkeypatch.setattr(wp, "run_reference", flaky)
+    cfg = {"name": "hertz", "entry": _hertz_entry(),
+           "methods": {"verlet": {"safety": [200, 400]},
+                       "scipy": {"DOP853": {"rtol": [1e-8]}, "LSODA": {"rtol": [1e-6]}}},
+           "reference": {"rtol": 1e-13, "check_rtol": 1e-12, "max_check": 1e-8},
+           "repeat": 1}
+    ds = wp.work_precision(cfg)
+    lsoda = ds.method.values == "LSODA"
+    assert np.all(np.isnan(ds.value.values[lsoda])) and np.isnan(ds.work.values[lsoda]).all()
+    assert np.isfinite(ds.max_error.values[~lsoda]).all()
+    assert ds.attrs["failed_points"] == ("solve_ivp LSODA at rtol 1e-06 failed: f(a) and "
+                                         "f(b) must have different signs")
+    assert [p.suffix for p in fig.figure(ds, tmp_path / "w")] == [".png", ".pdf"]
+    rows = fig.cheapest_rows(ds)
+    assert "DOP853" in rows[0]["best scipy"]
+
+
 def test_a_reference_that_is_not_converged_is_refused():
     cfg = {"name": "hertz", "entry": _hertz_entry(), "methods": {},
            "reference": {"rtol": 1e-6, "check_rtol": 1e-5, "max_check": 1e-12},

@@ -19,7 +19,14 @@ from granular.laws import registry
 from granular.numerics import kernel
 from granular.numerics.integrate import _bodies
 
-__all__ = ["ReferenceResult", "run_reference"]
+__all__ = ["ReferenceResult", "SolveIvpFailed", "run_reference"]
+
+
+class SolveIvpFailed(RuntimeError):
+    """``solve_ivp`` itself stopped with an error; the message names the method, the
+    tolerance and scipy's reason. Seen: at a loose tolerance its event location's root
+    bracket ("f(a) and f(b) must have different signs": the interpolant between two
+    steps does not change sign where the steps' own values do)."""
 
 
 @dataclass
@@ -107,8 +114,11 @@ def run_reference(s: System, duration: float, links: list[int] | None = None,
     if atol is None:
         atol = rtol * vscale * duration
     t0 = _time.perf_counter()
-    sol = solve_ivp(rhs, (0.0, duration), y0, method=method, rtol=rtol, atol=atol,
-                    events=events, t_eval=t_eval, dense_output=False)
+    try:
+        sol = solve_ivp(rhs, (0.0, duration), y0, method=method, rtol=rtol, atol=atol,
+                        events=events, t_eval=t_eval, dense_output=False)
+    except ValueError as exc:
+        raise SolveIvpFailed(f"solve_ivp {method} at rtol {rtol:g} failed: {exc}") from exc
     wall = _time.perf_counter() - t0
     pk = np.zeros(len(links))
     pkt = np.zeros(len(links))

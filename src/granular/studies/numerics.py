@@ -80,10 +80,10 @@ from granular.core.errors import SceneError
 from granular.core.materials import Material, load_materials
 from granular.core.system import System, concatenate
 from granular.io.dataset import study_attrs
-from granular.io.progress import progress
+from granular.io.progress import LOGGER, progress
 from granular.numerics.batch import run_batch
 from granular.numerics.integrate import Numerics, Record, RunResult, run
-from granular.numerics.reference import run_reference
+from granular.numerics.reference import SolveIvpFailed, run_reference
 from granular.scene import build_scene
 
 __all__ = ["Case", "case_of", "filled_entry", "CHAPTER_BLOCKS", "set_key", "observables",
@@ -462,7 +462,8 @@ def run_scipy(case: Case, method: str, rtol: float, per_member: bool = False
               ) -> tuple[np.ndarray, np.ndarray, int]:
     """Peaks of a ``solve_ivp`` run of a case (a batch as one joined system, or with
     ``per_member`` each member on its own): (peak (M, k), time (M, k), right-hand-side
-    calls)."""
+    calls). Raises :class:`granular.numerics.reference.SolveIvpFailed` where solve_ivp
+    itself stops with an error."""
     if case.batch and per_member:
         rs = [run_reference(s, case.duration, links=case.links, rtol=rtol, method=method)
               for s in case.systems]
@@ -582,8 +583,12 @@ def work_precision(cfg: dict, materials: dict[str, Material] | None = None,
             xs = [v for m, v in jobs if m == meth]
             run_fixed(case, _sweep_numerics(FIXED_STEP[meth], min(xs)))
         else:
-            run_scipy(case, meth, max(v for m, v in jobs if m == meth))
+            try:
+                run_scipy(case, meth, max(v for m, v in jobs if m == meth))
+            except SolveIvpFailed:
+                pass  # recorded below, at its own point
     run_fixed(case, case.numerics, check=True)
+    failed: list[str] = []
     for meth, x in progress(jobs, f"numerics {name}"):
         if meth in FIXED_STEP:
             num = _sweep_numerics(FIXED_STEP[meth], x)
@@ -593,7 +598,18 @@ def work_precision(cfg: dict, materials: dict[str, Material] | None = None,
                            "work": float(res[0].nsteps), "value": val, "cpu": cpu,
                            "energy_error": max(r.energy_error for r in res)})
         else:
-            (pk, pt, nfev), cpu = _cpu(lambda m=meth, x=x: run_scipy(case, m, x), repeat)
+            try:
+                (pk, pt, nfev), cpu = _cpu(lambda m=meth, x=x: run_scipy(case, m, x),
+                                           repeat)
+            except SolveIvpFailed as exc:
+                # a point scipy itself cannot finish: no numbers for it (NaN, drawn
+                # as a gap), the reason in the dataset and the job's log
+                failed.append(str(exc))
+                LOGGER.warning("numerics %s: %s", name, exc)
+                points.append({"method": meth, "setting": x, "dt": np.nan, "rtol": x,
+                               "work": np.nan, "value": np.full(len(names), np.nan),
+                               "cpu": np.nan, "energy_error": np.nan})
+                continue
             val = observables(case, pk, pt)
             points.append({"method": meth, "setting": x, "dt": np.nan, "rtol": x,
                            "work": float(nfev), "value": val, "cpu": cpu,
@@ -686,6 +702,7 @@ def work_precision(cfg: dict, materials: dict[str, Material] | None = None,
         "n_runs": P + 3,
         "note": "energy_error and stability_margin are the default run's (the sweep runs "
                 "are unchecked by design)",
+        "failed_points": "; ".join(failed) or "none",
     })
     return ds
 
