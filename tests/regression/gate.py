@@ -93,7 +93,7 @@ TOLERANCES: tuple[tuple[str, Tolerance, str], ...] = (
      "sums, whose last bits are round-off (moved 4.5e-5 of itself)"),
     ("numerics/*:reference_check", Tolerance(atol_attr="reference_max_check"),
      "the reference's own convergence check, 1e-14 to 3e-9: round-off; it only has "
-     "to stay below the bound the study accepted it under (moved x4)"),
+     "to stay below the bound the study accepted it under (moved x4.5)"),
     ("numerics/*:default_*error", Tolerance(atol_attr="reference_max_check"),
      "a relative error against the reference is known to within the reference's "
      "accuracy (moved 7.7e-4 of itself, 2e-10 absolute)"),

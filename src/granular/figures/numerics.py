@@ -53,7 +53,9 @@ def figure(ds: xr.Dataset, stem: str | Path) -> list[Path]:
         cpu = ds.cpu_time.values[sel]
         mk, ls = STYLE.get(m, ("x", ":"))
         order = np.argsort(cpu)
-        a.loglog(cpu[order], err[order], marker=mk, ls=ls, ms=4, label=LABELS.get(m, m))
+        lost = int(np.count_nonzero(np.isnan(cpu)))  # points solve_ivp could not finish
+        lab = LABELS.get(m, m) + (f" ({lost} left out: solve_ivp failed)" if lost else "")
+        a.loglog(cpu[order], err[order], marker=mk, ls=ls, ms=4, label=lab)
         if m in FIXED:
             dt = ds.dt.values[sel]
             k = list(ds.fixed_method.values).index(m)
@@ -182,8 +184,9 @@ def cheapest(*args) -> pd.DataFrame:
             "CPU: process time "
             "of the whole call (time-step choice and checks included; scipy: solve_ivp with "
             "event location), best of the study's repeats, on this machine; the cheapest "
-            "point of the sweep that meets the target. DEFAULT rows: the chapter's "
-            "production settings, checked as the chapters run them.")
+            "point of the sweep that meets the target; points solve_ivp itself could not "
+            "finish are left out (named in the dataset's failed_points). DEFAULT rows: the "
+            "chapter's production settings, checked as the chapters run them.")
     return write_table(df, stem, note, floatfmt=".3g")
 
 

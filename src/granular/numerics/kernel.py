@@ -303,9 +303,11 @@ def _kick(v, f, fd, use_dash, inv_mass, mass, damp, fric_h, use_fric, use_onsite
         # friction and on-site terms, the same numbers (vd = v0 and v2 = v1 make its
         # mass term an exact zero), here in the step loop itself (this function is
         # inlined, and wb is the step loop's own copy), where LLVM compiles it better
-        # than as a call: the dashpot chain went from 2.18-2.31 to 1.73-1.91 times
-        # the plain chain (two runs each, 30 rounds, N = 2000). The general loop
-        # stays a call: inlined, it made guide friction 1.94-1.99 times (1.61 called).
+        # than as a call: with the reuse of the dashpot (see the closing kick in
+        # advance) the dashpot chain went from 2.17-2.50 to 1.80-2.00 times the plain
+        # chain (benchmarks/bench_ratios.py medians, four runs each, N = 2000). The
+        # general loop stays a call: inlined, it made guide friction 1.94-1.99 times
+        # (1.61 called).
         if first:
             for i in range(v.size):
                 v0 = v[i]
