@@ -54,9 +54,10 @@ ROOT = HERE.parent
 WORKER = r'''
 import json, math, sys, time
 import numpy as np
-from granular.core.materials import load_materials
+from granular.base.materials import load_materials
 from granular.core.system import concatenate
-from granular.numerics.integrate import Numerics, Record, run
+from granular.core.settings import Numerics, Record
+from granular.numerics.integrate import run
 from granular.scene.chains import sphere_chain
 
 repeat = int(sys.argv[1])

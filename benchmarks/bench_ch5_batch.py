@@ -71,7 +71,7 @@ def main() -> None:
         chunk_walls = [float(x) for x in np.atleast_1d(ds.attrs["chunk_wall_times"])]
         # one member alone through `granular run`
         sys.path.insert(0, str(REPO / "src"))
-        from granular.core.materials import load_materials
+        from granular.base.materials import load_materials
         from granular.studies import ch5
 
         cfg = yaml.safe_load((REPO / "config/ch5.yaml").read_text())["ch5"]

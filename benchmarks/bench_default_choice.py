@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from granular.core.materials import load_materials
+from granular.base.materials import load_materials
 from granular.studies import ch3
 
 HERE = Path(__file__).resolve().parent

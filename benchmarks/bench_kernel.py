@@ -30,10 +30,11 @@ from pathlib import Path
 
 import numpy as np
 
-from granular.core.materials import load_materials
+from granular.base.materials import load_materials
+from granular.core.settings import Numerics, Record
 from granular.core.system import System
 from granular.laws.contact import Law, hertz_sphere_sphere
-from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.integrate import run
 from granular.scene.chains import sphere_chain
 
 HERE = Path(__file__).resolve().parent

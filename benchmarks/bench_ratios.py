@@ -30,7 +30,8 @@ from pathlib import Path
 import numpy as np
 from bench_kernel import loaded_chain  # the loaded chain of the kernel benchmark
 
-from granular.numerics.integrate import Numerics, Record, run
+from granular.core.settings import Numerics, Record
+from granular.numerics.integrate import run
 
 HERE = Path(__file__).resolve().parent
 STEPS = 3000

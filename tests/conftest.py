@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from granular.core.materials import load_materials
+from granular.base.materials import load_materials
 
 REPO = Path(__file__).resolve().parents[1]
 

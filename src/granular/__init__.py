@@ -20,15 +20,16 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-__version__ = "0.1.0"
+from granular.base.version import __version__
 
 _EXPORTS = {
     "System": "granular.core.system",
-    "load_materials": "granular.core.materials",
+    "load_materials": "granular.base.materials",
     "Law": "granular.laws.contact",
     "run": "granular.numerics.integrate",
-    "Record": "granular.numerics.integrate",
-    "Numerics": "granular.numerics.integrate",
+    "Record": "granular.core.settings",
+    "Numerics": "granular.core.settings",
+    "RunResult": "granular.core.results",
     "run_batch": "granular.numerics.batch",
     "run_reference": "granular.numerics.reference",
     "build_scene": "granular.scene",

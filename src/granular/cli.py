@@ -39,7 +39,7 @@ if __name__ == "__main__" or os.path.basename(sys.argv[0]) == "granular":
         if signal.getsignal(_sig) is not signal.SIG_IGN:
             signal.signal(_sig, _note)
 
-from granular.core.errors import Interrupted, OutputError, RunRefused, SceneError  # noqa: E402
+from granular.base.errors import Interrupted, OutputError, RunRefused, SceneError  # noqa: E402
 
 if TYPE_CHECKING:
     import argparse
@@ -70,7 +70,7 @@ def _parser() -> argparse.ArgumentParser:
     import argparse
     from pathlib import Path
 
-    from granular import __version__
+    from granular.base.version import __version__
 
     class _Parser(argparse.ArgumentParser):
         def error(self, message: str) -> NoReturn:
@@ -195,7 +195,7 @@ def _time_step(scene: Any) -> tuple[float, float, int]:
 
 
 def _materials_path(args: argparse.Namespace) -> Any:
-    from granular.core.materials import default_materials_path
+    from granular.base.materials import default_materials_path
 
     return args.materials if args.materials is not None else default_materials_path()
 
@@ -203,9 +203,9 @@ def _materials_path(args: argparse.Namespace) -> Any:
 def _execute(args: argparse.Namespace) -> int:
     import inspect
 
-    from granular.core.materials import load_materials
+    from granular.base.materials import load_materials
+    from granular.base.safety import escape
     from granular.io.atomic import check_output
-    from granular.io.safety import escape
     from granular.scene.load import read_scene_file
 
     raw = read_scene_file(args.scene)
@@ -241,14 +241,14 @@ def _execute(args: argparse.Namespace) -> int:
     return 0
 
 
-# invisible characters escaped even when granular.io.safety is not (or half) imported:
+# invisible characters escaped even when granular.base.safety is not (or half) imported:
 # bidirectional overrides and isolates, zero-width characters, line separators, BOM
 _INVISIBLE = frozenset([*range(0x200B, 0x2010), *range(0x2028, 0x202F),
                         *range(0x2066, 0x206A), 0xFEFF])
 
 
 def _basic_escape(text: str, limit: int) -> str:
-    """Import-free fallback of :func:`granular.io.safety.escape`."""
+    """Import-free fallback of :func:`granular.base.safety.escape`."""
     out = "".join(f"\\x{ord(c):02x}" if ord(c) < 0x20 or 0x7F <= ord(c) < 0xA0
                   else f"\\u{ord(c):04x}" if ord(c) in _INVISIBLE else c for c in text)
     return out if len(out) <= limit else out[: limit - 3] + "..."
@@ -257,7 +257,7 @@ def _basic_escape(text: str, limit: int) -> str:
 def _say(kind: str, message: str) -> None:
     """Write the one line. Imports nothing: it also runs after an interrupt that may
     have left a module half imported."""
-    safety = sys.modules.get("granular.io.safety")
+    safety = sys.modules.get("granular.base.safety")
     try:
         line = safety.escape(message, 600)  # type: ignore[union-attr]
     except Exception:  # noqa: BLE001 - not imported, or half imported

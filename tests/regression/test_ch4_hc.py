@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from granular.core.materials import load_materials
+from granular.base.materials import load_materials
 from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies import ch4_hc as H

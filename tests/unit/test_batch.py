@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from granular.core.errors import RunRefused
+from granular.base.errors import RunRefused
+from granular.core.settings import Numerics, Record
 from granular.numerics.batch import run_batch
-from granular.numerics.integrate import Numerics, Record, choose_dt, energy_errors, run
+from granular.numerics.integrate import choose_dt, energy_errors, run
 from granular.scene.chains import sphere_chain
 
 R = 0.01

@@ -6,10 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.core.settings import Record
 from granular.laws.contact import palmgren_cylinders
-from granular.numerics.integrate import Record, run
+from granular.numerics.integrate import run
 from granular.physics import composite as C
 
 M = load_materials()

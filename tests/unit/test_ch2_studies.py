@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from granular.core.errors import SceneError
+from granular.base.errors import SceneError
 from granular.figures import ch2 as F
 from granular.measures.humps import first_hump, hump_width
 from granular.studies import ch2

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
 from granular.laws import contact as C
 from granular.physics import equivalence as eq
 from granular.physics import theory

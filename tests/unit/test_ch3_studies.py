@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 import yaml
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
-from granular.numerics.integrate import Numerics, Record, choose_dt, run
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.core.settings import Numerics, Record
+from granular.numerics.integrate import choose_dt, run
 from granular.physics import equivalence as eq
 from granular.scene import build_scene
 from granular.studies import ch3

@@ -28,8 +28,8 @@ import numpy as np
 import pytest
 import yaml
 
-from granular.core.errors import SceneError
-from granular.core.materials import load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import load_materials
 from granular.laws.registry import kind_of
 from granular.physics import kirigami as kg
 from granular.studies import ch4_kirigami as st

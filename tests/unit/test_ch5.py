@@ -14,13 +14,14 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.core.settings import Record
 from granular.laws import contact as C
 from granular.measures.instrument import instrument_vm, vm_from_contact_force
 from granular.mechanics import cylinders as cyl
 from granular.mechanics.calibrated import law_spec, series_spec
-from granular.numerics.integrate import Record, run
+from granular.numerics.integrate import run
 from granular.physics import theory
 from granular.scene import build_scene
 from granular.studies import ch5

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 from granular.laws import contact as C
 
 STEEL = Material("steel", 200e9, 7927.5, 0.28)

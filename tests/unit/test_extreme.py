@@ -13,11 +13,12 @@ import math
 import numpy as np
 import pytest
 
-from granular.core.errors import RunRefused
-from granular.core.materials import load_materials
+from granular.base.errors import RunRefused
+from granular.base.materials import load_materials
+from granular.core.settings import Numerics, Record
 from granular.core.system import System
 from granular.laws.contact import Law, hertz_sphere_sphere
-from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.integrate import run
 from granular.scene import build_scene
 
 DT_TOL = 1e-6

@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 from scipy.special import beta as beta_fn
 
-from granular.core.errors import RunRefused
+from granular.base.errors import RunRefused
+from granular.core.settings import Numerics, Record
 from granular.core.system import System, concatenate
 from granular.laws.contact import Law, LinkKind, bonded_spring, power_law
-from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.integrate import run
 from granular.numerics.reference import run_reference
 from granular.scene.chains import sphere_chain
 
@@ -396,7 +397,7 @@ def test_constant_external_force_gives_exact_free_fall():
 
 
 def test_a_record_interval_below_the_step_is_refused(steel):
-    from granular.core.errors import SceneError
+    from granular.base.errors import SceneError
 
     s = sphere_chain(steel, 5, R, V0, wall=True)
     with pytest.raises(SceneError, match="record.interval: 1e-15 s is shorter than the time"):

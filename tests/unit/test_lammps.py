@@ -21,9 +21,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from granular.core.materials import load_materials
+from granular.base.materials import load_materials
+from granular.core.settings import Numerics, Record
 from granular.numerics import lammps_chain as L
-from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.integrate import run
 from granular.scene.chains import sphere_chain
 from tests.pipeline.conftest import ARTIFACTS
 

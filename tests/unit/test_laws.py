@@ -13,10 +13,11 @@ import numpy as np
 import pytest
 from scipy.interpolate import PchipInterpolator
 
+from granular.core.settings import Numerics, Record
 from granular.core.system import System
 from granular.laws import registry
 from granular.laws.contact import Law, LinkKind, elastoplastic, power_law, tabulated
-from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.integrate import run
 from granular.numerics.reference import run_reference
 
 R = 0.01
@@ -256,7 +257,8 @@ NEW_KIND = textwrap.dedent('''
     from granular.core.system import System
     from granular.io.dataset import to_dataset
     from granular.laws.contact import Law
-    from granular.numerics.integrate import Record, run, choose_dt, Numerics
+    from granular.core.settings import Numerics, Record
+    from granular.numerics.integrate import run, choose_dt
     from granular.numerics.reference import run_reference
 
     m, k, v0 = 0.1, 1.0e6, 1.0

@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 from granular.laws import contact as C
 from granular.mechanics import calibrated, fem
 from granular.mechanics import cylinders as cyl

@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 import yaml
 
-from granular.core.errors import SceneError
-from granular.core.materials import load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import load_materials
+from granular.core.settings import Numerics, Record
 from granular.figures import numerics as fig
-from granular.numerics.integrate import Numerics, Record, run
+from granular.numerics.integrate import run
 from granular.numerics.lammps_chain import hermite_peaks
 from granular.scene.chains import sphere_chain
 from granular.studies import numerics as wp
@@ -238,7 +239,7 @@ def test_ch5_map_form_builds_the_chapters_members_and_refuses_tubes():
     """One batch of a Chapter 5 map: the members as granular.studies.ch5 builds them, at
     the longest member's run length; hollow members need a calibration the numerics
     study does not take, and are refused naming the key."""
-    from granular.core.errors import SceneError
+    from granular.base.errors import SceneError
 
     entry = {"model": "ch5", "observables": {"contacts": [1, 21], "ratio": [1, 21]},
              "ch5_map": {"map": {"layers": 1, "mass": [1, 4], "modulus": [10]},

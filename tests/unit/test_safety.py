@@ -16,9 +16,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from granular.core.errors import OutputError, SceneError
+from granular.base.errors import OutputError, SceneError
+from granular.base.safety import Limits, escape, load_yaml, read_text, show
 from granular.io.atomic import TEMP_SUFFIX, check_output, write_atomic
-from granular.io.safety import Limits, escape, load_yaml, read_text, show
 from granular.studies.checks import check_indices
 
 REPO = Path(__file__).resolve().parents[2]

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from granular.core.errors import SceneError
+from granular.base.errors import SceneError
 from granular.laws.contact import LinkKind
 from granular.scene import build_scene
 

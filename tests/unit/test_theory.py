@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 from granular.laws.contact import hertz_sphere_sphere
 from granular.physics import theory
 

@@ -5,8 +5,8 @@ import yaml
 
 from snakemake.utils import validate
 
-from granular.core.errors import SceneError
-from granular.core.materials import load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import load_materials
 from granular.io.digest import code_digest
 from granular.scene import build_scene
 from granular.studies.checks import check_indices

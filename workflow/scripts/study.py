@@ -9,7 +9,7 @@ import importlib
 import logging
 import time
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 from granular.io.dataset import write_netcdf
 from granular.io.provenance import job_provenance
 

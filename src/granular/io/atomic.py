@@ -36,8 +36,8 @@ import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
-from granular.core.errors import OutputError, SceneError
-from granular.io.safety import escape
+from granular.base.errors import OutputError, SceneError
+from granular.base.safety import escape
 
 __all__ = ["TEMP_SUFFIX", "resolve_output", "check_output", "temp_path", "remove_stale_temps",
            "write_atomic"]

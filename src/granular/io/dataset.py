@@ -16,13 +16,12 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from granular import __version__
-from granular.core.errors import OutputError
+from granular.base.errors import OutputError
+from granular.base.version import __version__
+from granular.core.results import BatchResult, RunResult
 from granular.io.atomic import write_atomic
 from granular.io.variables import attrs
 from granular.laws import registry
-from granular.numerics.batch import BatchResult
-from granular.numerics.integrate import RunResult
 
 __all__ = ["to_dataset", "batch_dataset", "write_netcdf", "provenance", "git_commit",
            "study_attrs"]

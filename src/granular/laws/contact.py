@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 from granular.laws import registry
 from granular.laws.kinds import N_PALMGREN
 

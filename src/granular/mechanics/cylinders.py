@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 
 from .fem import Response, build_model, solve_linear, solve_nonlinear
 from .mesh import quarter_mesh

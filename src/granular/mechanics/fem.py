@@ -32,7 +32,7 @@ from scipy.linalg import cholesky, solve_triangular
 from scipy.optimize import nnls
 from scipy.sparse.linalg import splu
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 
 from .mesh import QuarterMesh
 

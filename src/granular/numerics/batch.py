@@ -28,58 +28,23 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 
+from granular.core.results import BatchResult, RunResult
+from granular.core.settings import Numerics, Record
 from granular.core.system import System, concatenate
 from granular.numerics import kernel
 from granular.numerics.integrate import (
-    Numerics,
     Progress,
-    Record,
-    RunResult,
+    beyond_range,
     choose_dt,
     run_checked,
     stability_limit,
 )
 
 __all__ = ["BatchResult", "run_batch"]
-
-
-@dataclass
-class BatchResult:
-    """Per-member results of a batch and how it was integrated.
-
-    Attributes
-    ----------
-    members : list of RunResult
-        One per input system, in input order, with that member's own records (local
-        indices), maxima, energy samples and energy error; ``dt`` and ``nsteps`` are
-        those of its group, ``wall_time`` its share of the group's kernel time.
-    groups : list of list of int
-        Member indices integrated together, one kernel call each.
-    step_overhead : float
-        Particle-steps taken / particle-steps at each member's own step (>= 1).
-    wall_time : float
-        Kernel time of all groups [s].
-    """
-
-    members: list[RunResult]
-    groups: list[list[int]]
-    step_overhead: float
-    wall_time: float
-    names: list[str] = field(default_factory=list)
-
-    @property
-    def energy_error(self) -> float:
-        """Largest relative energy error over the members."""
-        return max(r.energy_error for r in self.members)
-
-    @property
-    def stability_margin(self) -> float:
-        """Smallest stability margin over the members."""
-        return min(r.stability_margin for r in self.members)
 
 
 def _groups(dts: np.ndarray, spread: float) -> list[list[int]]:
@@ -212,4 +177,4 @@ def _member(res: RunResult, s: System, k: int, m: int, bs: slice, ls: slice,
         energy_error=float(res.member_energy_error[k]), nsteps=res.nsteps,
         wall_time=res.wall_time / m, numerics=res.numerics, refinements=res.refinements,
         member_energy=E, member_energy_error=res.member_energy_error[k:k + 1],
-        link_arrays=Lk)
+        beyond_range=beyond_range(dmax, Lk), link_arrays=Lk)

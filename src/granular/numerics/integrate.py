@@ -32,20 +32,20 @@ Checks (a run that fails either is refused and nothing is returned)
 
 from __future__ import annotations
 
-import functools
 import logging
 import math
 import time as _time
 from collections.abc import Callable
-from dataclasses import dataclass, field
 
 import numpy as np
 
-from granular.core.errors import RunRefused, SceneError
+from granular.base.errors import RunRefused, SceneError
+from granular.core.results import RunResult
+from granular.core.settings import Numerics, Record
 from granular.core.system import Links, System
 from granular.numerics import kernel
 
-__all__ = ["Numerics", "Record", "RunResult", "check_interval", "choose_dt", "run",
+__all__ = ["beyond_range", "check_interval", "choose_dt", "run",
            "run_checked",
            "stability_limit",
            "energy_errors", "CHUNK_SECONDS"]
@@ -56,187 +56,6 @@ LOGGER = logging.getLogger("granular.run")
 #: signal handler or a progress report takes effect between chunks.
 CHUNK_SECONDS = 0.2
 _FIRST_CHUNK = 4096  # steps of the first chunk, before the kernel's speed is known
-
-
-@dataclass(frozen=True)
-class Numerics:
-    """Integrator settings.
-
-    Attributes
-    ----------
-    safety : float
-        ``dt = dt_crit / safety`` (> 1). The default keeps the relative energy error of
-        an undamped Hertz impact below 1e-6 (measured in tests/unit/test_kernel.py).
-    dt : float or None
-        Explicit step [s]; overrides ``safety`` (still checked).
-    energy_tolerance : float
-        Largest accepted relative energy error.
-    min_stability_margin : float
-        Smallest accepted a-posteriori ``dt_crit / dt``.
-    energy_samples : int
-        How many times the energy balance is sampled over the run (>= 2).
-    order : int
-        2: velocity Verlet. 4: Yoshida's triple-jump composition of three Verlet
-        substeps (weights 1.3512, -1.7024, 1.3512), three force evaluations per step,
-        for conservative systems only (a negative substep would run dissipation
-        backwards). ``dt_crit`` then refers to the largest substep. Fourth order holds
-        on smooth links (bonds); Hertz contacts are only C1 where they open and close,
-        and there its energy error converges at about second order (benchmarks/).
-    refinements : int
-        When the step came from ``safety`` and a run misses ``energy_tolerance`` (but is
-        stable), it is rerun with the step the measured error asks for
-        (``dt * 0.8 sqrt(tol/err)``, at most half), up to this many times. The dataset
-        records how many were needed.
-    max_steps : int
-        A run that would need more steps is refused before it starts.
-    max_record_bytes : float
-        A run whose recorded time series would take more memory is refused before it
-        starts (raise ``record.interval`` or record fewer bodies).
-    """
-
-    safety: float = 400.0
-    dt: float | None = None
-    energy_tolerance: float = 1e-6
-    min_stability_margin: float = 5.0
-    energy_samples: int = 2000
-    order: int = 2
-    refinements: int = 2
-    max_steps: int = 2_000_000_000
-    max_record_bytes: float = 4.0 * 2**30
-
-    def substeps(self) -> np.ndarray:
-        """Substep weights of one step (see :func:`granular.numerics.kernel.verlet`)."""
-        if self.order == 2:
-            return np.array([1.0])
-        if self.order == 4:
-            w1 = 1.0 / (2.0 - 2.0 ** (1.0 / 3.0))
-            return np.array([w1, 1.0 - 2.0 * w1, w1])
-        raise ValueError(f"numerics.order must be 2 or 4, got {self.order}")
-
-
-@dataclass(frozen=True)
-class Record:
-    """What a run stores.
-
-    Attributes
-    ----------
-    links, bodies : sequence of int or None
-        Link and body indices whose time series and maxima are stored; None: all.
-    fields : tuple of str
-        Time series among ``"contact_force"``, ``"velocity"``, ``"displacement"``.
-        Maxima (peak force, peak velocity and their times) are always stored.
-    interval : float or None
-        Sampling interval of the time series [s]; rounded to a whole number of steps.
-        None: every step.
-    """
-
-    links: tuple[int, ...] | None = None
-    bodies: tuple[int, ...] | None = None
-    fields: tuple[str, ...] = ("contact_force", "velocity")
-    interval: float | None = None
-
-
-@dataclass
-class RunResult:
-    """Everything a run produced. Arrays are views of what :class:`Record` asked for.
-
-    Attributes
-    ----------
-    time : ndarray (R,)
-        Sample times [s].
-    contact_force : ndarray (R, nl) or None
-    velocity, displacement : ndarray (R, nb) or None
-    links, bodies : ndarray of int
-        Recorded link and body indices.
-    peak_force, peak_force_time : ndarray (nl,)
-    peak_velocity, peak_velocity_time : ndarray (nb,)
-    energy : ndarray (C, 5)
-        Columns t [s], KE, PE, W_dissipated, W_input [J].
-    u, v : ndarray (B,)
-        Final state.
-    impulse : ndarray (B,)
-        Impulse received by each kinematic body [N s] (0 for mobile ones).
-    dmax : ndarray (L,)
-        Largest approach of each link [m].
-    state : ndarray (L, ks)
-        Final per-link state of state-carrying kinds (e.g. plastic deformation [m]).
-    dt, dt_crit, stability_margin, energy_error : float
-        ``energy_error`` is ``max_t |E(t) - E(0)|`` over the dynamic energy
-        ``max_t [KE + |PE - PE(0)|] + max_t |W_input|`` (:func:`energy_errors`); for a
-        batch, the largest over its members.
-    member_energy : ndarray (C, M, 5)
-        The energy samples of each batch member (M = 1 for a single chain).
-    member_energy_error : ndarray (M,)
-        Relative energy error of each member.
-    nsteps : int
-    wall_time : float
-        Seconds spent in the kernel.
-    refinements : int
-        How many times the step was refined to meet ``energy_tolerance``.
-    """
-
-    system: System
-    time: np.ndarray
-    links: np.ndarray
-    bodies: np.ndarray
-    contact_force: np.ndarray | None
-    velocity: np.ndarray | None
-    displacement: np.ndarray | None
-    peak_force: np.ndarray
-    peak_force_time: np.ndarray
-    peak_velocity: np.ndarray
-    peak_velocity_time: np.ndarray
-    energy: np.ndarray
-    u: np.ndarray
-    v: np.ndarray
-    impulse: np.ndarray
-    dmax: np.ndarray
-    state: np.ndarray
-    dt: float
-    dt_crit: float
-    stability_margin: float
-    energy_error: float
-    nsteps: int
-    wall_time: float
-    numerics: Numerics = field(default_factory=Numerics)
-    refinements: int = 0
-    member_energy: np.ndarray | None = None
-    member_energy_error: np.ndarray | None = None
-    #: the kernel's link arrays of the run (``System.links()``), kept so that queries
-    #: of the result do not rebuild them
-    link_arrays: Links | None = field(default=None, repr=False)
-
-    @property
-    def momentum_error(self) -> float:
-        """Relative error of ``p(T) - p(0) = impulse of f_ext - impulse on kinematic bodies``.
-
-        Friction and on-site damping exchange momentum with the guide/medium, so the
-        balance is meaningful only without them (NaN otherwise).
-        """
-        s = self.system
-        if s.friction_acc is not None or s.onsite_rate is not None:
-            return float("nan")
-        mob = s.mobile
-        p0 = float(np.sum(s.mass[mob] * s.v0[mob]))
-        p1 = float(np.sum(s.mass[mob] * self.v[mob]))
-        ext = 0.0 if s.f_ext is None else float(np.sum(s.f_ext[mob])) * self.nsteps * self.dt
-        balance = p1 - p0 - ext + float(np.sum(self.impulse[~mob]))
-        scale = max(abs(p0), abs(p1), float(np.sum(np.abs(self.impulse))), 1e-300)
-        return abs(balance) / scale
-
-    @functools.cached_property
-    def beyond_range(self) -> np.ndarray:
-        """Links (indices) whose largest approach exceeded their law's calibrated
-        range (``Law.valid_approach``; only tabulated laws have a finite one).
-        Computed once per result (the run's checks and its dataset both ask)."""
-        # one numba pass over the links (a Law object per link cost 18 us a link: 36 ms
-        # of every run of a 2000-sphere chain)
-        valid = np.where(np.isfinite(self.dmax), kernel.valid_approaches(self._links()),
-                         np.inf)
-        return np.flatnonzero(self.dmax > valid)
-
-    def _links(self) -> Links:
-        return self.system.links() if self.link_arrays is None else self.link_arrays
 
 
 def _energy_available(s: System, links: Links | None = None) -> float:
@@ -341,7 +160,7 @@ def run(s: System, duration: float, record: Record | None = None,
         What to store (default: force and velocity of everything, every step).
     numerics : Numerics, optional
     check : bool
-        Refuse (raise :class:`~granular.core.errors.RunRefused`) a run whose stability
+        Refuse (raise :class:`~granular.base.errors.RunRefused`) a run whose stability
         margin or energy error is out of bounds. Only tests of the checks turn it off.
     progress : callable, optional
         ``progress(steps_done, steps_total)``, called between chunks of about
@@ -561,4 +380,12 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
         peak_velocity_time=Pk.V_t, energy=out_E, u=u, v=v, impulse=Pk.impulse, dmax=dmax,
         state=Lk.S, dt=dt, dt_crit=dt_crit, stability_margin=dt_crit / dt,
         energy_error=energy_error, nsteps=nsteps, wall_time=wall, numerics=numerics,
-        member_energy=member_E, member_energy_error=member_err, link_arrays=Lk)
+        member_energy=member_E, member_energy_error=member_err,
+        beyond_range=beyond_range(dmax, Lk), link_arrays=Lk)
+
+
+def beyond_range(dmax: np.ndarray, links: Links) -> np.ndarray:
+    """Links (indices) whose largest approach ``dmax`` (L,) [m] exceeded their law's
+    calibrated range (``Law.valid_approach``), in one numba pass over the links."""
+    valid = np.where(np.isfinite(dmax), kernel.valid_approaches(links), np.inf)
+    return np.flatnonzero(dmax > valid)

@@ -39,8 +39,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material
+from granular.base.errors import SceneError
+from granular.base.materials import Material
 from granular.core.system import System
 from granular.laws.contact import (
     bonded_spring,

@@ -46,8 +46,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material
+from granular.base.errors import SceneError
+from granular.base.materials import Material
 from granular.physics import theory
 
 __all__ = [

@@ -1,7 +1,7 @@
 """Scene files: a YAML description of a chain, validated into a :class:`System`.
 
 A scene is a mapping (from a YAML file, or a slice of the pipeline's config). Every
-entry is checked; the first problem raises :class:`~granular.core.errors.SceneError` naming
+entry is checked; the first problem raises :class:`~granular.base.errors.SceneError` naming
 its key and the allowed range. The format is documented in the README ("Scene files").
 
 Body and contact numbering
@@ -21,12 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials, resolve_material
-from granular.core.system import System
-from granular.laws import contact as C
-from granular.numerics.integrate import Numerics, Record
-from granular.scene.checks import (
+from granular.base.checks import (
     choice,
     in_range,
     integer,
@@ -37,6 +32,11 @@ from granular.scene.checks import (
     positive,
     required,
 )
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials, resolve_material
+from granular.core.settings import Numerics, Record
+from granular.core.system import System
+from granular.laws import contact as C
 from granular.scene.precheck import SCENE_KEYS, precheck
 
 __all__ = ["Scene", "build_scene", "scene_hash", "SCENE_KEYS"]

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 from granular.core.system import System
 from granular.laws.contact import hertz_sphere_flat, hertz_sphere_sphere, power_law
 

@@ -9,11 +9,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from granular.io.safety import LIMITS, Limits, load_yaml_file
+from granular.base.safety import LIMITS, Limits, load_yaml_file
 from granular.scene.precheck import precheck
 
 if TYPE_CHECKING:
-    from granular.core.materials import Material
+    from granular.base.materials import Material
     from granular.scene.build import Scene
 
 __all__ = ["load_scene", "read_scene_file"]
@@ -27,7 +27,7 @@ def read_scene_file(path: str | Path, limits: Limits = LIMITS) -> dict[str, Any]
     path : str or Path
     limits : Limits
         File size, YAML expansion, depth and scalar bounds
-        (:class:`granular.io.safety.Limits`).
+        (:class:`granular.base.safety.Limits`).
 
     Returns
     -------

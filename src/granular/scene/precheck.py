@@ -10,8 +10,8 @@ from __future__ import annotations
 import unicodedata
 from typing import Any
 
-from granular.core.errors import SceneError
-from granular.io.safety import show
+from granular.base.errors import SceneError
+from granular.base.safety import show
 
 __all__ = ["TEXT_LIMITS", "SCENE_KEYS", "text", "precheck"]
 

@@ -20,12 +20,14 @@ import math
 import numpy as np
 import xarray as xr
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material
+from granular.base.errors import SceneError
+from granular.base.materials import Material
+from granular.core.results import RunResult
+from granular.core.settings import Record
 from granular.io.dataset import study_attrs, to_dataset
 from granular.io.progress import Progress, progress
 from granular.measures import waves
-from granular.numerics.integrate import Record, RunResult, run
+from granular.numerics.integrate import run
 from granular.physics import theory
 from granular.scene import Scene, build_scene
 

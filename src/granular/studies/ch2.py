@@ -39,13 +39,15 @@ import math
 import numpy as np
 import xarray as xr
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.core.results import RunResult
+from granular.core.settings import Numerics, Record
 from granular.io.dataset import study_attrs
 from granular.io.progress import progress
 from granular.measures import waves
 from granular.measures.humps import first_hump, hump_width
-from granular.numerics.integrate import Numerics, Record, RunResult, run
+from granular.numerics.integrate import run
 from granular.physics import composite as C
 from granular.scene import build_scene
 

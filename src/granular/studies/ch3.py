@@ -37,15 +37,17 @@ import math
 import numpy as np
 import xarray as xr
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials, resolve_material
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials, resolve_material
+from granular.core.results import RunResult
+from granular.core.settings import Numerics, Record
 from granular.io.dataset import study_attrs
 from granular.io.progress import progress
 from granular.laws.contact import hertz_sphere_sphere
 from granular.measures import waves
 from granular.measures.humps import first_hump
 from granular.measures.instrument import instrument_vm, sensor_particle_force
-from granular.numerics.integrate import Numerics, Record, RunResult, choose_dt, run
+from granular.numerics.integrate import choose_dt, run
 from granular.physics import equivalence as eq
 from granular.physics import theory
 from granular.scene import build_scene

@@ -31,14 +31,15 @@ import math
 import numpy as np
 import xarray as xr
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.core.results import RunResult
 from granular.io.dataset import study_attrs
 from granular.io.progress import progress
 from granular.measures import waves
 from granular.measures.humps import first_hump, hump_width
 from granular.mechanics.calibrated import calibrated_range, geometry_of, law_spec
-from granular.numerics.integrate import RunResult, run
+from granular.numerics.integrate import run
 from granular.scene import build_scene
 
 __all__ = ["chain_scene", "measure", "velocity", "mass_ratio", "thickness", "length",

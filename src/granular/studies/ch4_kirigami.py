@@ -31,11 +31,13 @@ import numpy as np
 import xarray as xr
 from scipy.signal import butter, sosfiltfilt
 
-from granular.core.errors import RunRefused, SceneError
-from granular.core.materials import Material
+from granular.base.errors import RunRefused, SceneError
+from granular.base.materials import Material
+from granular.base.safety import show
+from granular.core.results import RunResult
+from granular.core.settings import Numerics, Record
 from granular.io.dataset import study_attrs
-from granular.io.safety import show
-from granular.numerics.integrate import Numerics, Record, RunResult, run
+from granular.numerics.integrate import run
 from granular.physics import kirigami as kg
 
 __all__ = ["Model", "model_from_cfg", "check_config", "impact", "energy", "cells",

@@ -57,9 +57,11 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from granular import __version__
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials, resolve_material
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials, resolve_material
+from granular.base.version import __version__
+from granular.core.results import RunResult
+from granular.core.settings import Record
 from granular.io.dataset import git_commit
 from granular.laws import contact as C
 from granular.measures import waves
@@ -67,7 +69,7 @@ from granular.measures.humps import first_hump
 from granular.measures.instrument import sensor_particle_force
 from granular.mechanics.calibrated import series_spec
 from granular.numerics.batch import run_batch
-from granular.numerics.integrate import Record, RunResult, run
+from granular.numerics.integrate import run
 from granular.scene import build_scene
 
 __all__ = ["check_config", "Case", "Tubes", "case_scene", "measure_alpha", "sweep", "merge",

@@ -5,7 +5,7 @@ A study's probes, sensors and recorded contacts are plain numbers in
 has simulated (a ``KeyError`` in ``xarray.sel``). :func:`check_indices` checks them
 against the chain size the config implies, before any job runs (called from
 ``check_scenes`` in ``workflow/rules/common.smk``). One function per chapter; each
-raises :class:`~granular.core.errors.SceneError` naming the key and the allowed range.
+raises :class:`~granular.base.errors.SceneError` naming the key and the allowed range.
 
 Numbering (README): particles 1..N, contact k joins bodies k and k+1, contact 0 the
 striker or piston, contact N the wall (when there is one).
@@ -16,8 +16,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from granular.core.errors import SceneError
-from granular.io.safety import show
+from granular.base.errors import SceneError
+from granular.base.safety import show
 
 __all__ = ["check_indices", "check_ch1", "check_ch2", "check_ch3", "CHECKS"]
 

@@ -30,9 +30,9 @@ import time
 import numpy as np
 import xarray as xr
 
-from granular import __version__
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.base.version import __version__
 from granular.io.dataset import git_commit
 from granular.io.progress import progress
 from granular.mechanics import cylinders as cyl

@@ -76,13 +76,15 @@ from dataclasses import dataclass, field
 import numpy as np
 import xarray as xr
 
-from granular.core.errors import SceneError
-from granular.core.materials import Material, load_materials
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.core.results import RunResult
+from granular.core.settings import Numerics, Record
 from granular.core.system import System, concatenate
 from granular.io.dataset import study_attrs
 from granular.io.progress import LOGGER, progress
 from granular.numerics.batch import run_batch
-from granular.numerics.integrate import Numerics, Record, RunResult, run
+from granular.numerics.integrate import run
 from granular.numerics.reference import SolveIvpFailed, run_reference
 from granular.scene import build_scene
 

@@ -1,5 +1,5 @@
 """Checks of scene entries: each returns the checked value or raises
-:class:`~granular.core.errors.SceneError` naming the key and the allowed range."""
+:class:`~granular.base.errors.SceneError` naming the key and the allowed range."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ from typing import Any
 
 import numpy as np
 
-from granular.core.errors import SceneError
-from granular.io.safety import show
+from granular.base.errors import SceneError
+from granular.base.safety import show
 
 __all__ = ["number", "positive", "nonnegative", "in_range", "integer", "mapping",
            "required", "choice", "mass_in_range", "MASS_RANGE"]

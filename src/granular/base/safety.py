@@ -5,7 +5,7 @@ Scene and material files come from users. Before any of their content is interpr
 :func:`load_yaml` bounds what the YAML may expand to: the number of nodes after alias
 expansion (a 700-byte "billion laughs" document would otherwise expand to gigabytes),
 the nesting depth, the length of each scalar and the digits of each integer. Every
-refusal is a :class:`~granular.core.errors.SceneError` naming the input, the line and
+refusal is a :class:`~granular.base.errors.SceneError` naming the input, the line and
 the bound. :func:`escape` and :func:`show` make user text safe to print in a one-line
 message (control characters escaped, length capped).
 
@@ -30,7 +30,7 @@ import yaml.reader
 import yaml.resolver
 import yaml.scanner
 
-from granular.core.errors import SceneError
+from granular.base.errors import SceneError
 
 __all__ = ["Limits", "LIMITS", "escape", "show", "read_text", "load_yaml", "load_yaml_file"]
 

@@ -14,8 +14,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from granular.core.errors import SceneError
-from granular.io.safety import escape, load_yaml_file, show
+from granular.base.errors import SceneError
+from granular.base.safety import escape, load_yaml_file, show
 
 __all__ = ["Material", "default_materials_path", "load_materials", "resolve_material"]
 
