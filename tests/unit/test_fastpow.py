@@ -59,18 +59,18 @@ def test_log2_and_exp2_alone():
 
 
 def test_power_and_palmgren_forces_through_the_kinds():
-    from granular.laws import kinds
+    from granular.laws.kinds import palmgren, power
 
     P = np.array([[2.0e9, 1.6], [3.0e9, 0.9]])
     S = np.zeros((2, 0))
     # the plain-chain loop's SIMD forms against the libm forms everything else uses
     for d in (1e-9, 3.7e-6, 2e-4):
-        for f in (kinds._power_force, kinds._power_force_simd):
+        for f in (power._power_force, power._power_force_simd):
             assert f(P, S, 0, d) == pytest.approx(2.0e9 * d**1.6, rel=1e-14)
             assert f(P, S, 1, d) == pytest.approx(3.0e9 * d**0.9, rel=1e-14)
-        for f in (kinds._palmgren_force, kinds._palmgren_force_simd):
+        for f in (palmgren._palmgren_force, palmgren._palmgren_force_simd):
             assert f(P, S, 0, d) == pytest.approx(2.0e9 * d ** (10.0 / 9.0), rel=1e-14)
-    for f in (kinds._power_force_simd, kinds._palmgren_force_simd):
+    for f in (power._power_force_simd, palmgren._palmgren_force_simd):
         assert f(P, S, 0, -1e-9) == 0.0 and f(P, S, 0, 0.0) == 0.0
-    assert kinds.POWER.force_simd is kinds._power_force_simd
-    assert kinds.PALMGREN.force_simd is kinds._palmgren_force_simd
+    assert power.KIND.force_simd is power._power_force_simd
+    assert palmgren.KIND.force_simd is palmgren._palmgren_force_simd

@@ -17,6 +17,7 @@ from granular.core.settings import Numerics, Record
 from granular.core.system import System
 from granular.laws import registry
 from granular.laws.contact import Law, LinkKind, elastoplastic, power_law, tabulated
+from granular.numerics import links
 from granular.numerics.integrate import run
 from granular.numerics.reference import run_reference
 
@@ -36,7 +37,7 @@ def test_kind_codes_come_from_the_registry():
     assert [LinkKind.POWER, LinkKind.HERTZ, LinkKind.BOND] == [
         names.index("power"), names.index("hertz"), names.index("bond")]
     # the generated dispatch has one branch per kind for each declared function
-    src = registry.dispatch().source
+    src = links.dispatch().source
     for i in range(len(names)):
         assert f"kind == {i}:" in src
 
@@ -222,24 +223,18 @@ NEW_KIND = textwrap.dedent('''
     @nb.njit
     def stiffness(P, S, l, d):
         return P[l, 0]
-    @nb.njit
-    def update(P, S, l, d):
-        return None
+    # the least a stateless kind declares: its force, energy and stiffness (the state
+    # update, the inverses, softening and the calibrated range take their defaults)
+    register(LawKind(name="linear_contact", params=(("k", "N/m"),), force=force,
+                     energy=energy, stiffness=stiffness,
+                     description="compression-only linear spring"))
+
     @nb.njit
     def d_energy(P, l, e):
         return math.sqrt(2.0 * e / P[l, 0])
     @nb.njit
     def d_force(P, l, F):
         return F / P[l, 0]
-    @nb.njit
-    def soft(P, l):
-        return False
-    @nb.njit
-    def valid(P, l):
-        return math.inf
-    register(LawKind("linear_contact", (("k", "N/m"),), 0, False, force, energy, stiffness,
-                     update, d_energy, d_force, soft, valid,
-                     description="compression-only linear spring"))
     STATEFUL = sys.argv[1] == "stateful"
     if STATEFUL:
         @nb.njit
@@ -251,8 +246,10 @@ NEW_KIND = textwrap.dedent('''
         @nb.njit
         def update2(P, S, l, d):
             S[l, 0] = 0.0
-        register(LawKind("drifting_bond", (("k", "N/m"),), 1, True, force2, energy2,
-                         stiffness, update2, d_energy, d_force, soft, valid))
+        register(LawKind(name="drifting_bond", params=(("k", "N/m"),), n_state=1,
+                         bonded=True, force=force2, energy=energy2, stiffness=stiffness,
+                         update=update2, approach_for_energy=d_energy,
+                         approach_for_force=d_force))
 
     from granular.core.system import System
     from granular.io.dataset import to_dataset

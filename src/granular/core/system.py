@@ -181,10 +181,7 @@ class System:
     def law(self, link: int) -> Law:
         """The law of one link (at its initial state)."""
         k = registry.kind_of(int(self.kind[link]))
-        if k.name == "tabulated":
-            width = 1 + 5 * int(self.P[link, 0])
-        else:
-            width = k.n_params
+        width = k.columns(self.P[link])
         return Law(k.name, tuple(self.P[link, :width]), tuple(self.S0[link, : k.n_state]),
                    name=k.name)
 

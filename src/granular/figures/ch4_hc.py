@@ -14,6 +14,7 @@ import pandas as pd
 import xarray as xr
 
 from granular.figures.plotting import panel_title, plt, save, write_table
+from granular.measures.mitigation import lognormal
 
 __all__ = ["fig24b", "fig24cd", "fig63", "fig25b", "fig26", "fig27", "fig29", "fig30", "fig31",
            "fig64b", "fig65", "table6", "table7", "table8", "table_laws", "table_trends",
@@ -189,7 +190,6 @@ def fig30(th: xr.Dataset, stem: str | Path, particles: tuple[int, ...] = (1, 6, 
 def fig31(ln: xr.Dataset, stem: str | Path, paper: dict | None = None) -> None:
     """Fig. 31: (a) mu along the N = 50 chain with Eq. 50; (b) mu* with Eq. 51 and its
     peak."""
-    from granular.studies.ch4_hc import _lognormal
 
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.4), constrained_layout=True)
     upto = int(ln.attrs["report_up_to"])
@@ -205,9 +205,9 @@ def fig31(ln: xr.Dataset, stem: str | Path, paper: dict | None = None) -> None:
     a2.plot(ln.position, ln.mu_star, "o", ms=3, label="DEM")
     pars = [ln.attrs[f"fit_{k}"] for k in ("mu0", "B", "b", "w")]
     xs = np.linspace(float(ln.position.min()), float(ln.position.max()), 300)
-    a2.plot(xs, _lognormal(xs, *pars), "-", label="Eq. 51 (log-normal)")
+    a2.plot(xs, lognormal(xs, *pars), "-", label="Eq. 51 (log-normal)")
     pk, pe = ln.attrs["fit_peak"], ln.attrs["fit_peak_err"]
-    a2.plot([pk], [_lognormal(np.array([pk]), *pars)[0]], "*", ms=12, color="C3",
+    a2.plot([pk], [lognormal(np.array([pk]), *pars)[0]], "*", ms=12, color="C3",
             label=f"peak at {pk:.2f} +- {pe:.2f} particles")
     ref = _pv(paper, "ch4.t8.v0.1")
     if ref is not None:

@@ -1,10 +1,12 @@
-"""Link laws: a kind from the registry and its per-link parameters.
+"""Link laws from geometry and elastic constants, and the constructors of every kind.
 
-A :class:`Law` is what one link obeys: a registered kind (:mod:`granular.laws.kinds`)
-with its parameters and initial state. The constructors here turn geometry and elastic
-constants into laws: Hertz (Zhang Eqs. 1-4), Palmgren's line contact (Eqs. 16-17), the
-general power law (Eq. 3/45), bonded springs, a tabulated law through calibration
-points (for laws computed by mechanics models) and the elastic-plastic spring.
+A :class:`~granular.laws.base.Law` is what one link obeys: a registered kind with its
+parameters and initial state. The constructors here turn geometry and elastic constants
+into laws: Hertz (Zhang Eqs. 1-4: sphere-sphere, sphere-flat, sphere on a cylinder's
+side) and Palmgren's line contact (Eqs. 16-17). The kinds' own constructors (the
+general power law of Eq. 3/45, bonded springs, a tabulated law through calibration
+points, the elastic-plastic spring) live in their kind's module and are importable
+from here too, so that one module offers every way to make a law.
 
 References: Zhang, Eqs. 1-4, 16-17, 3/45; Johnson, *Contact Mechanics* (1985), sec. 4.2
 (elliptical Hertz contact, equivalent radius); Fritsch & Carlson (1980), monotone
@@ -14,13 +16,16 @@ piecewise cubic interpolation (the tabulated law's slopes, as scipy's PCHIP).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from granular.base.materials import Material
 from granular.laws import registry
-from granular.laws.kinds import N_PALMGREN
+from granular.laws.base import Law
+from granular.laws.kinds.bond import bonded_spring
+from granular.laws.kinds.elastoplastic import elastoplastic
+from granular.laws.kinds.power import power_law
+from granular.laws.kinds.tabulated import tabulated
 
 __all__ = [
     "Law",
@@ -49,102 +54,6 @@ class LinkKind:
     BOND = registry.code("bond")
     TABULATED = registry.code("tabulated")
     ELASTOPLASTIC = registry.code("elastoplastic")
-
-
-# exponents of the power-law family, for the K, n view of their laws
-_EXPONENT = {"hertz": 1.5, "palmgren": N_PALMGREN, "bond": 1.0}
-
-
-@dataclass(frozen=True)
-class Law:
-    """The law of one link: a registered kind, its parameters and initial state.
-
-    Attributes
-    ----------
-    kind : str
-        Registry name (``"hertz"``, ``"tabulated"``...).
-    params : tuple of float
-        Per-link parameters, in the kind's column order (see the kind's ``params``).
-    state : tuple of float
-        Initial per-link state (length ``n_state`` of the kind; empty for most).
-    name : str
-        Human-readable origin, e.g. ``"hertz sphere-sphere"``.
-    """
-
-    kind: str
-    params: tuple[float, ...]
-    state: tuple[float, ...] = ()
-    name: str = ""
-    _P: np.ndarray = field(init=False, repr=False, compare=False)
-    _S: np.ndarray = field(init=False, repr=False, compare=False)
-
-    def __post_init__(self) -> None:
-        k = registry.kind_of(registry.code(self.kind))
-        object.__setattr__(self, "params", tuple(float(x) for x in self.params))
-        state = tuple(float(x) for x in self.state) or (0.0,) * k.n_state
-        if len(state) != k.n_state:
-            raise ValueError(f"a {self.kind} law has {k.n_state} state variables, got "
-                             f"{len(state)}")
-        object.__setattr__(self, "state", state)
-        object.__setattr__(self, "_P", np.array([self.params], dtype=np.float64))
-        object.__setattr__(self, "_S", np.array([state or (0.0,)], dtype=np.float64))
-
-    # -- the kind and its codes
-    @property
-    def spec(self) -> registry.LawKind:
-        """The registered :class:`~granular.laws.registry.LawKind`."""
-        return registry.kind_of(self.code)
-
-    @property
-    def code(self) -> int:
-        return registry.code(self.kind)
-
-    @property
-    def bonded(self) -> bool:
-        return self.spec.bonded
-
-    # -- the power-law view (K, n) of the closed-form kinds
-    @property
-    def K(self) -> float:
-        """Coefficient of ``F = K d^n`` [N/m^n] (power-law family only)."""
-        if self.kind not in _EXPONENT and self.kind != "power":
-            raise AttributeError(f"a {self.kind} law has no single coefficient K")
-        return self.params[0]
-
-    @property
-    def n(self) -> float:
-        """Exponent of ``F = K d^n`` (power-law family only)."""
-        if self.kind == "power":
-            return self.params[1]
-        if self.kind not in _EXPONENT:
-            raise AttributeError(f"a {self.kind} law has no single exponent n")
-        return _EXPONENT[self.kind]
-
-    # -- evaluation (reference evaluations through the kind's own functions)
-    def force(self, delta: float) -> float:
-        """Force [N] at approach ``delta`` [m], at the initial state."""
-        return float(self.spec.force(self._P, self._S, 0, float(delta)))
-
-    def energy(self, delta: float) -> float:
-        """Stored energy [J] at approach ``delta`` [m], at the initial state."""
-        return float(self.spec.energy(self._P, self._S, 0, float(delta)))
-
-    def tangent_stiffness(self, delta: float) -> float:
-        """Time-step stiffness [N/m] once the approach has reached ``delta`` [m]."""
-        return float(self.spec.stiffness(self._P, self._S, 0, float(delta)))
-
-    def overlap_for_force(self, force: float) -> float:
-        """Approach [m] that carries ``force`` [N] (static precompression)."""
-        return float(self.spec.approach_for_force(self._P, 0, float(force)))
-
-    def overlap_for_energy(self, energy: float) -> float:
-        """Approach [m] at which the stored energy equals ``energy`` [J]."""
-        return float(self.spec.approach_for_energy(self._P, 0, float(energy)))
-
-    @property
-    def valid_approach(self) -> float:
-        """Largest approach [m] the law is calibrated for (inf for closed forms)."""
-        return float(self.spec.valid_approach(self._P, 0))
 
 
 def pack(laws: list[Law]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -286,93 +195,3 @@ def palmgren_cylinder_flat(m1: Material, wall: Material | None, length: float) -
     c = half(m1) + (half(wall) if wall is not None else 0.0)
     k = c ** (-10.0 / 9.0)
     return Law("palmgren", (k,), name="palmgren cylinder-flat")
-
-
-def power_law(k: float, n: float, name: str = "power law") -> Law:
-    """General compression-only ``F = k delta^n`` (Zhang Eq. 3 / Eq. 45), any n > 0."""
-    n = float(n)
-    if n == 1.5:
-        return Law("hertz", (float(k),), name=name)
-    if abs(n - N_PALMGREN) < 1e-15:
-        return Law("palmgren", (float(k),), name=name)
-    return Law("power", (float(k), n), name=name)
-
-
-def bonded_spring(k: float, name: str = "bonded spring") -> Law:
-    """Linear spring that carries tension and compression, ``F = k delta``."""
-    return Law("bond", (float(k),), name=name)
-
-
-def tabulated(approach: np.ndarray, force: np.ndarray, name: str = "tabulated law") -> Law:
-    """Monotone law through calibration points ``(approach_i, force_i)``.
-
-    The force between the points is the shape-preserving cubic Hermite interpolant of
-    Fritsch and Carlson (the slopes of scipy's ``PchipInterpolator``), so a monotone
-    table gives a monotone law with no overshoot; the stored energy is the exact
-    integral of that cubic and the tangent stiffness its derivative. Beyond the last
-    point the force continues linearly with the end slope; the last approach is the
-    calibrated range (``Law.valid_approach``), and runs record links that exceed it.
-
-    Parameters
-    ----------
-    approach : array, shape (m,)
-        Approaches [m], strictly increasing, the first 0 (m >= 2).
-    force : array, shape (m,)
-        Forces [N], non-decreasing, the first 0.
-    """
-    from scipy.interpolate import PchipInterpolator
-
-    x = np.asarray(approach, dtype=float).ravel()
-    y = np.asarray(force, dtype=float).ravel()
-    if x.size != y.size or x.size < 2:
-        raise ValueError("a tabulated law needs at least 2 points, as many forces as "
-                         "approaches")
-    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
-        raise ValueError("tabulated law: approaches and forces must be finite")
-    if x[0] != 0.0 or y[0] != 0.0:
-        raise ValueError("tabulated law: the first point must be (0 m, 0 N)")
-    if np.any(np.diff(x) <= 0):
-        raise ValueError("tabulated law: approaches must be strictly increasing")
-    if np.any(np.diff(y) < 0):
-        raise ValueError("tabulated law: forces must be non-decreasing (a monotone law)")
-    if x.size == 2:
-        s = np.full(2, (y[1] - y[0]) / (x[1] - x[0]))
-    else:
-        s = PchipInterpolator(x, y).derivative()(x)
-    s = np.maximum(s, 0.0)
-    h = np.diff(x)
-    # exact integral of the cubic over each interval: h (y0 + y1)/2 + h^2 (s0 - s1)/12
-    seg = h * (y[:-1] + y[1:]) / 2.0 + h**2 * (s[:-1] - s[1:]) / 12.0
-    E = np.concatenate([[0.0], np.cumsum(seg)])
-    # largest slope of the cubic on each interval: at its ends or where p'' = 0
-    smax = np.maximum(s[:-1], s[1:])
-    for i in range(h.size):
-        a = 6.0 * (y[i] - y[i + 1]) / h[i] + 3.0 * (s[i] + s[i + 1])  # p' = a t^2 + b t + c
-        b = -6.0 * (y[i] - y[i + 1]) / h[i] - 4.0 * s[i] - 2.0 * s[i + 1]
-        if a < 0.0:
-            t = -b / (2.0 * a)
-            if 0.0 < t < 1.0:
-                smax[i] = max(smax[i], a * t * t + b * t + s[i])
-    M = np.concatenate([[s[0]], np.maximum.accumulate(smax)])
-    params = np.concatenate([[float(x.size)], x, y, s, E, M])
-    return Law("tabulated", tuple(params), name=name)
-
-
-def elastoplastic(k: float, yield_compression: float, yield_tension: float | None = None,
-                  hardening: float = 0.0, name: str = "elastic-plastic spring") -> Law:
-    """Bilinear elastic-plastic bond with kinematic hardening.
-
-    Parameters
-    ----------
-    k : float
-        Elastic stiffness [N/m], > 0.
-    yield_compression, yield_tension : float
-        Yield forces [N], > 0 (tension defaults to the compression value).
-    hardening : float
-        Stiffness after yield k_h [N/m], 0 <= k_h < k.
-    """
-    fyt = yield_compression if yield_tension is None else yield_tension
-    if not (k > 0 and yield_compression > 0 and fyt > 0 and 0 <= hardening < k):
-        raise ValueError("elastoplastic: need k > 0, yield forces > 0 and 0 <= k_h < k")
-    return Law("elastoplastic", (float(k), float(yield_compression), float(fyt),
-                                 float(hardening)), name=name)

@@ -1,7 +1,8 @@
 """Numba kernels: link forces, energies, the time-step bound and the velocity-Verlet loop.
 
 Every law comes from the registry (:mod:`granular.laws.registry`): the kernel calls
-its generated dispatch functions (``law.force(kind, P, S, l, d)`` ...) and never names
+the dispatch functions and link loops generated from it (:mod:`granular.numerics.links`:
+``law.force(kind, P, S, l, d)`` ...) and never names
 a kind, except the all-Hertz plain chain, whose loop is written out for speed and
 checked against the dispatch by the tests.
 
@@ -38,7 +39,7 @@ import numba as nb
 import numpy as np
 
 from granular.core.system import Links
-from granular.laws import registry
+from granular.numerics import links as _links
 
 __all__ = ["Bodies", "Links", "Flags", "Rec", "Peaks", "Work", "law", "link_forces",
            "chain_forces", "link_layout", "start", "advance", "finish",
@@ -46,7 +47,7 @@ __all__ = ["Bodies", "Links", "Flags", "Rec", "Peaks", "Work", "law", "link_forc
            "GENERAL", "CHAIN",
            "CHAIN_HERTZ"]
 
-law = registry.dispatch()
+law = _links.dispatch()
 _force = law.force
 _energy = law.energy
 _stiffness = law.stiffness
@@ -957,12 +958,13 @@ def any_softening(Lk):
 def _guard_cache() -> None:
     """Drop this module's numba cache when the law registry changed since it was made.
 
-    numba keys a cached function on its own file only; the laws the kernel calls live
-    in other files, so a changed or added kind would otherwise be served stale code.
+    numba keys a cached function on its own file only; the laws and the generated loops
+    the kernel calls live in other files, so a changed or added kind would otherwise be
+    served stale code.
     """
     cache_dir = Path(start.stats.cache_path)
     stamp = cache_dir / "granular-kernel-registry.sha256"
-    fp = registry.fingerprint()
+    fp = _links.fingerprint()
     try:
         if stamp.is_file() and stamp.read_text().strip() == fp:
             return

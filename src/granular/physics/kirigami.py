@@ -9,7 +9,7 @@ gives the rest length ``L0 = (H - 2h) / (1 - 0.64)`` and with it the rest angle 
 the petal arms, ``cos(theta0) = (L0 - (H - 2h)) / (2h)``.
 
 The cell law follows from this geometry and the paper's elastic-plastic constants by
-virtual work (:mod:`granular.laws.lantern`); what it assumes:
+virtual work (:mod:`granular.laws.kinds.lantern`); what it assumes:
 
 * **Petal section.** A petal is a strip of width ``b = L/P`` cut from the tube, so it
   keeps the tube's transverse curvature (radius ``L / 2 pi``): its section is a
@@ -61,6 +61,7 @@ import numpy as np
 
 from granular.core.system import System
 from granular.laws.contact import Law, power_law
+from granular.laws.kinds.lantern import lantern_law
 
 __all__ = ["Sheet", "Chain", "arc_section", "unit_law", "unit_params", "rest_length",
            "build_chain", "contact_stiffness", "striker_mass", "panel_mass",
@@ -198,16 +199,11 @@ def unit_params(s: Sheet) -> dict[str, float]:
 
 
 def unit_law(s: Sheet, plastic_rotation: float = 0.0) -> Law:
-    """The ``lantern`` link law of one folding unit (:mod:`granular.laws.lantern`)."""
+    """The ``lantern`` link law of one folding unit (:mod:`granular.laws.kinds.lantern`)."""
     p = unit_params(s)
-    a, tmin = p["a"], p["theta_min"]
-    d_ext = 2.0 * a * (p["cos_theta0"] - math.cos(tmin))
-    H = p["K"] * p["K_h"] / (p["K"] - p["K_h"])
-    return Law("lantern", (a, p["cos_theta0"], p["K"], p["Q_y"], p["K_h"], p["k_d"], tmin,
-                           p["k_max"], p["theta0"], d_ext, 1.0 / (2.0 * a * math.sin(tmin)),
-                           1.0 / (2.0 * a), 2.0 * a * p["cos_theta0"], H),
-               (float(plastic_rotation),),
-               name=f"lantern unit P={s.petals} Nh={s.hinges}")
+    return lantern_law(p["a"], p["cos_theta0"], p["K"], p["Q_y"], p["K_h"], p["k_d"],
+                       p["theta_min"], p["k_max"], plastic_rotation,
+                       name=f"lantern unit P={s.petals} Nh={s.hinges}")
 
 
 @dataclass(frozen=True)

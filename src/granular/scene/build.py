@@ -28,7 +28,6 @@ from granular.base.checks import (
     mapping,
     mass_in_range,
     nonnegative,
-    number,
     positive,
     required,
 )
@@ -37,6 +36,7 @@ from granular.base.materials import Material, load_materials, resolve_material
 from granular.core.settings import Numerics, Record
 from granular.core.system import System
 from granular.laws import contact as C
+from granular.laws import registry
 from granular.scene.precheck import SCENE_KEYS, precheck
 
 __all__ = ["Scene", "build_scene", "scene_hash", "SCENE_KEYS"]
@@ -99,43 +99,15 @@ class Scene:
     bodies: list[Body] = field(default_factory=list)
 
 
-LAW_KINDS = ("power", "tabulated", "elastoplastic")
-MAX_TABLE = 10_000  # calibration points of a tabulated law
-
-
 def _law_spec(spec: Any, key: str) -> C.Law:
     """A link law from the scene: ``{k, n}`` (power law, Zhang Eq. 3/45), or a mapping
-    with ``law: power | tabulated | elastoplastic`` and that kind's entries."""
+    ``{law: <kind>, ...}`` with that kind's entries, parsed by the kind itself
+    (``LawKind.parse``; :func:`granular.laws.registry.scene_kinds` lists them)."""
     if not isinstance(spec, dict):
         raise SceneError(key, "must be a mapping: {k, n}, {law: tabulated, approach, force} "
                               "or {law: elastoplastic, k, yield_force, ...}")
-    kind = choice(spec.get("law", "power"), f"{key}.law", LAW_KINDS)
-    if kind == "power":
-        d = mapping(spec, key, {"law", "k", "n"})
-        k = positive(required(d, "k", key, "N/m^n, > 0"), f"{key}.k", "N/m^n")
-        n = in_range(required(d, "n", key, "exponent in (0, 10]"), f"{key}.n", 0.0, 10.0,
-                     "-", lo_open=True)
-        return C.power_law(k, n, "power law (scene)")
-    if kind == "tabulated":
-        d = mapping(spec, key, {"law", "approach", "force"})
-        cols = []
-        for name, unit in (("approach", "m"), ("force", "N")):
-            x = required(d, name, key, f"a list of {unit} values")
-            if not isinstance(x, list) or not 2 <= len(x) <= MAX_TABLE:
-                raise SceneError(f"{key}.{name}", f"must be a list of 2 to {MAX_TABLE} "
-                                                  f"numbers ({unit})")
-            cols.append([number(v, f"{key}.{name}[{i}]", f"a finite number ({unit})")
-                         for i, v in enumerate(x)])
-        try:
-            return C.tabulated(cols[0], cols[1], "tabulated law (scene)")
-        except ValueError as exc:
-            raise SceneError(key, str(exc)) from None
-    d = mapping(spec, key, {"law", "k", "yield_force", "yield_tension", "hardening"})
-    k = positive(required(d, "k", key, "N/m, > 0"), f"{key}.k", "N/m")
-    fy = positive(required(d, "yield_force", key, "N, > 0"), f"{key}.yield_force", "N")
-    fyt = positive(d.get("yield_tension", fy), f"{key}.yield_tension", "N")
-    kh = in_range(d.get("hardening", 0.0), f"{key}.hardening", 0.0, k, "N/m", hi_open=True)
-    return C.elastoplastic(k, fy, fyt, kh, "elastic-plastic spring (scene)")
+    kind = choice(spec.get("law", "power"), f"{key}.law", registry.scene_kinds())
+    return registry.by_name(kind).parse(spec, key)
 
 
 def _body_mass(shape: str, mat: Material, d: float, length: float, t: float | None) -> float:

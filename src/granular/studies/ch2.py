@@ -50,6 +50,7 @@ from granular.measures.humps import first_hump, hump_width
 from granular.numerics.integrate import run
 from granular.physics import composite as C
 from granular.scene import build_scene
+from granular.studies.common import ChapterScene
 
 __all__ = [
     "references", "validation", "maps", "core_shell_sweep", "sandwich_sweep",
@@ -158,6 +159,61 @@ def _duration(p: C.CompositeCylinder, cfg: dict, count: int) -> float:
 #: the step (Palmgren contacts: 1.1e-6 at safety 40, 7.2e-7 at 80), so it is not relied
 #: on across the zeta sweeps.
 LAYERS_NUMERICS = Numerics(safety=800.0, energy_tolerance=1e-6)
+
+
+def composite_scene(spec: dict, table: dict[str, Material], inputs=(),
+                    key: str = "composite") -> ChapterScene:
+    """The chapter's sweep model of one chain for the work-precision study: one body per
+    composite particle with the Palmgren law of its effective modulus (Eq. 18), struck
+    as the sweeps strike it, over the sweeps' run length.
+
+    Parameters
+    ----------
+    spec : dict
+        ``{configuration, zeta, count, chain}``: ``chain`` the chapter's ``chain`` block.
+    table : dict
+        Material table.
+    inputs, key : unused
+        The common signature of the chapters' scene functions
+        (:data:`granular.studies.numerics.CHAPTER_FORMS`).
+    """
+    chain = {**spec["chain"], _TABLE: table}
+    p = particle_of(str(spec["configuration"]), float(spec["zeta"]), chain)
+    count = int(spec["count"])
+    st = spec["chain"]["striker"]
+    raw = _scene(p, {**chain, "record_interval": 1e-6}, count, float(st["velocity"]),
+                 _duration(p, chain, count))
+    sc = build_scene(raw, table)
+    return ChapterScene([sc.system], sc.duration, sc.numerics, sc.hash)
+
+
+def layered_scene(spec: dict, table: dict[str, Material], inputs=(),
+                  key: str = "layered") -> ChapterScene:
+    """The chapter's layer-resolving reduced model (:func:`granular.physics.composite.
+    layered_chain`) of one chain for the work-precision study, with the numerics the
+    layer studies use (:data:`LAYERS_NUMERICS`).
+
+    Parameters
+    ----------
+    spec : dict
+        ``{configuration, zeta, count, F_ref, duration, chain}``.
+    table : dict
+        Material table.
+    inputs, key : unused
+        The common signature of the chapters' scene functions
+        (:data:`granular.studies.numerics.CHAPTER_FORMS`).
+    """
+    chain = {**spec["chain"], _TABLE: table}
+    p = particle_of(str(spec["configuration"]), float(spec["zeta"]), chain)
+    st = spec["chain"]["striker"]
+    count = int(spec["count"])
+    lc = C.layered_chain(p, count, table[st["material"]], float(st["diameter"]),
+                         float(st["velocity"]), float(spec["F_ref"]))
+    h = hashlib.sha256(repr((p, float(spec["F_ref"]), count, spec["duration"])).encode()
+                       ).hexdigest()
+    return ChapterScene([lc.system], float(spec["duration"]), LAYERS_NUMERICS, h,
+                        contact_links=np.asarray(lc.contact_links),
+                        distance=lambda i, j: (j - i) * p.diameter)
 
 #: The 5 % width L_s is measured on the leading half of the hump (twice the time from the
 #: leading 5 % point to the peak): the trailing 5 % point of the still-forming pulse in

@@ -38,13 +38,16 @@ from granular.io.dataset import study_attrs
 from granular.io.progress import progress
 from granular.measures import waves
 from granular.measures.humps import first_hump, hump_width
+from granular.measures.mitigation import optimum
 from granular.mechanics.calibrated import calibrated_range, geometry_of, law_spec
 from granular.numerics.integrate import run
 from granular.scene import build_scene
+from granular.studies.common import ChapterScene
 
-__all__ = ["chain_scene", "measure", "velocity", "mass_ratio", "thickness", "length",
+__all__ = ["chain_scene", "numerics_scene", "measure", "velocity", "mass_ratio", "thickness",
+           "length",
            "validation", "stress", "gravity",
-           "optimum", "text_exponent", "FORMS"]
+           "text_exponent", "FORMS"]
 
 FORMS = ("tabulated", "power")
 #: the chapter's step, set from the work-precision study (target numerics, scene
@@ -106,6 +109,42 @@ def chain_scene(cal: xr.Dataset, cfg: dict, mat: Material, r_over_t: float, coun
                    "interval": float(cfg["record_interval"])},
     }
     return sc, m
+
+
+def numerics_scene(spec: dict, table: dict[str, Material], inputs=(), key: str = "hollow"
+                   ) -> ChapterScene:
+    """One chain of the chapter (:func:`chain_scene`) for the work-precision study.
+
+    Parameters
+    ----------
+    spec : dict
+        ``{r_over_t, count, velocity, mass_ratio, form, duration, chain}``: ``chain`` the
+        chapter's ``chain`` block, ``form`` one of :data:`FORMS` (the FE curve itself or
+        its power fit).
+    table : dict
+        Material table.
+    inputs : sequence of str
+        The tube calibration dataset (results/contact_laws/<calibration>.nc).
+    key : str
+        Where the entry sits in the config (for messages).
+    """
+    if not inputs:
+        raise SceneError(key, "needs the tube calibration dataset "
+                              f"(results/contact_laws/{spec.get('calibration')}.nc) as the "
+                              "rule's input")
+    with xr.open_dataset(inputs[0]) as f:
+        cal = f.load()
+    chain = dict(spec["chain"])
+    if chain.get("material") not in table:
+        raise SceneError(f"{key}.chain.material", f"unknown material {chain.get('material')!r}")
+    form = str(spec.get("form", "tabulated"))
+    if form not in FORMS:
+        raise SceneError(f"{key}.form", f"must be one of {FORMS}, got {form!r}")
+    raw, _m = chain_scene(cal, chain, table[chain["material"]], float(spec["r_over_t"]),
+                          int(spec["count"]), float(spec["velocity"]),
+                          float(spec.get("mass_ratio", 1.0)), form, float(spec["duration"]))
+    sc = build_scene(raw, table)
+    return ChapterScene([sc.system], sc.duration, sc.numerics, sc.hash)
 
 
 def measure(res: RunResult, count: int, a: float, thr: float, probes=(6, 11)) -> dict:
@@ -307,63 +346,6 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                     int(c["count"]), "ch4_hc thickness", maps=True)
     ds.attrs.update({"velocity": float(c["velocity"])})
     return ds
-
-
-def _lognormal(x, mu0, B, b, w):
-    """Eq. 51 in the usual log-normal peak form ``mu0 + B/(sqrt(2 pi) w x)
-    exp(-(ln(x/b))^2 / (2 w^2))``; its maximum is at ``x = b exp(-w^2)``."""
-    return mu0 + B / (math.sqrt(2 * math.pi) * w * x) * np.exp(-np.log(x / b) ** 2
-                                                               / (2 * w**2))
-
-
-def optimum(mu: np.ndarray, positions: np.ndarray) -> dict:
-    """Fits of Eqs. 50 and 51 to one chain's mitigation ratios.
-
-    Parameters
-    ----------
-    mu : ndarray, shape (P,)
-        mu(N*) at the particle positions ``positions`` (N* >= 2: mu(1) = 1 by
-        definition).
-
-    Returns
-    -------
-    dict
-        ``y, z`` (Eq. 50, ``mu = y N^z``) with standard errors, ``mu0, B, b, w``
-        (Eq. 51 on ``mu* = (1 - mu)/N*``) with standard errors, and the position of
-        the largest mu* of the fit (``peak``), with its error from the covariance;
-        NaN with the reason in ``why`` where mu* has no interior maximum.
-    """
-    from scipy.optimize import curve_fit
-
-    x = np.asarray(positions, dtype=float)
-    y = np.asarray(mu, dtype=float)
-    (py, pz), cov = curve_fit(lambda n, a, b: a * n**b, x, y, p0=(1.0, -0.1))
-    ey, ez = np.sqrt(np.diag(cov))
-    ms = (1.0 - y) / x
-    k = int(np.argmax(ms))
-    out = {"y": py, "z": pz, "y_err": ey, "z_err": ez, "mu_star": ms, "positions": x}
-    nan = float("nan")
-    if k == 0 or k == x.size - 1 or ms[k] <= 0.0:
-        # no interior maximum (mu* falls from the first particle on, or mu > 1): the
-        # optimum of Eq. 51 is not defined; say so instead of fitting a peak
-        out.update({q: nan for q in ("mu0", "B", "b", "w", "mu0_err", "B_err", "b_err",
-                                     "w_err", "peak", "peak_err")})
-        out["why"] = ("mu* has no positive interior maximum (largest "
-                      f"{ms[k]:.3g} at position {x[k]:g} of {x[0]:g}-{x[-1]:g})")
-        return out
-    p0 = (0.0, float(ms[k] * x[k] * 2.5), float(x[k] * 1.5), 0.6)
-    popt, pcov = curve_fit(_lognormal, x, ms, p0=p0, maxfev=20000,
-                           bounds=([-np.inf, 0.0, 1e-3, 1e-3], [np.inf, np.inf, 1e3, 10.0]))
-    perr = np.sqrt(np.diag(pcov))
-    mu0, B, b, w = popt
-    peak = b * math.exp(-(w**2))
-    # d(peak) = exp(-w^2) db - 2 w b exp(-w^2) dw
-    g = np.array([0.0, 0.0, math.exp(-(w**2)), -2 * w * b * math.exp(-(w**2))])
-    peak_err = float(math.sqrt(max(g @ pcov @ g, 0.0)))
-    out.update({"mu0": mu0, "B": B, "b": b, "w": w, "mu0_err": perr[0], "B_err": perr[1],
-                "b_err": perr[2], "w_err": perr[3], "peak": peak, "peak_err": peak_err,
-                "why": ""})
-    return out
 
 
 def length(cfg: dict, materials: dict[str, Material] | None = None, inputs=()

@@ -24,6 +24,7 @@ of ``model.measurement``; the ``sensitivity`` study moves each.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import replace
 
@@ -39,6 +40,7 @@ from granular.core.settings import Numerics, Record
 from granular.io.dataset import study_attrs
 from granular.numerics.integrate import run
 from granular.physics import kirigami as kg
+from granular.studies.common import ChapterScene
 
 __all__ = ["Model", "model_from_cfg", "check_config", "impact", "energy", "cells",
            "petals", "hinges", "repeat", "sensitivity", "accelerations", "transmission"]
@@ -205,6 +207,35 @@ def model_from_cfg(cfg: dict, materials: dict[str, Material] | None = None,
                    where: str = "ch4_kirigami") -> Model:
     """The :class:`Model` of a study's config (its ``model`` block merged in)."""
     return Model(_get(cfg, "model", where, dict), materials, f"{where}.model")
+
+
+def numerics_scene(spec: dict, table: dict[str, Material], inputs=(),
+                   key: str = "kirigami") -> ChapterScene:
+    """The lantern chain struck at ``energy`` (:func:`granular.physics.kirigami.
+    build_chain`) for the work-precision study. Contact k is link k (0: striker on the
+    first panel; then the cells' units); the front runs one cell per ``hinges`` units,
+    so neighbouring contacts are a cell's pitch over the hinge number apart.
+
+    Parameters
+    ----------
+    spec : dict
+        ``{energy, duration, model}``: the impact energy [J], the simulated time [s]
+        (default: the model's) and the chapter's ``model`` block.
+    table : dict
+        Material table.
+    inputs : unused
+        The common signature of the chapters' scene functions.
+    key : str
+        Where the entry sits in the config (for messages).
+    """
+    mod = model_from_cfg({"model": spec["model"]}, table, key)
+    v = mod.velocity(float(spec["energy"]))
+    s = kg.build_chain(mod.sheet, mod.chain, v)
+    duration = float(spec.get("duration", mod.duration))
+    pitch = mod.sheet.L0 + mod.chain.panels_per_junction * mod.chain.panel_t
+    h = hashlib.sha256(repr((mod.sheet, mod.chain, v, duration)).encode()).hexdigest()
+    return ChapterScene([s], duration, mod.numerics, h,
+                        distance=lambda i, j: (j - i) * pitch / mod.sheet.hinges)
 
 
 def check_config(cfg: dict, materials: dict[str, Material]) -> None:

@@ -48,6 +48,7 @@ calibration datasets (results/contact_laws/*.nc) the hollow chains read.
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import logging
 import math
@@ -71,6 +72,7 @@ from granular.mechanics.calibrated import series_spec
 from granular.numerics.batch import run_batch
 from granular.numerics.integrate import run
 from granular.scene import build_scene
+from granular.studies.common import ChapterScene
 
 __all__ = ["check_config", "Case", "Tubes", "case_scene", "measure_alpha", "sweep", "merge",
            "examples", "striker", "experiments", "STRIKER_LAWS", "map_cases"]
@@ -481,6 +483,38 @@ def _duration(cfg: dict, layers: int) -> float:
     if not d > 0:
         raise SceneError("ch5.chain.duration_per_part", "must be > 0 (s)")
     return d
+
+
+def numerics_scene(spec: dict, table: dict[str, Material], inputs=(),
+                   key: str = "ch5_map") -> ChapterScene:
+    """Members of a Chapter 5 map (solid chains) for the work-precision study, built as
+    the map studies build them (:func:`case_scene`) and run as one batch over the
+    longest member's first run length.
+
+    Parameters
+    ----------
+    spec : dict
+        ``{map: {layers, mass, modulus}, chain}``: ``chain`` the chapter's ``chain``
+        block.
+    table : dict
+        Material table.
+    inputs : unused
+        The common signature of the chapters' scene functions.
+    key : str
+        Where the entry sits in the config (for messages).
+    """
+    cases = map_cases(spec["map"], f"{key}.map")
+    if any(c.r_over_t is not None for c in cases):
+        raise SceneError(f"{key}.map.r_over_t", "solid chains only here (the tubes' "
+                                                "calibration is not an input of the "
+                                                "numerics study)")
+    cfg = {"chain": spec["chain"]}
+    dur = max(_duration(cfg, c.layers) * _length_factor(c) for c in cases)
+    scenes = [build_scene(case_scene(c, cfg, table, Tubes(), dur), table) for c in cases]
+    h = hashlib.sha256("".join(sc.hash for sc in scenes).encode()).hexdigest()
+    return ChapterScene([sc.system for sc in scenes], float(dur), scenes[0].numerics, h,
+                        parameters={"mass": np.array([c.mass for c in cases]),
+                                    "modulus": np.array([c.modulus for c in cases])})
 
 
 def _attrs(title: str, cfg: dict, t0: float) -> dict:

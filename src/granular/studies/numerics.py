@@ -87,6 +87,8 @@ from granular.numerics.batch import run_batch
 from granular.numerics.integrate import run
 from granular.numerics.reference import SolveIvpFailed, run_reference
 from granular.scene import build_scene
+from granular.studies import ch2, ch4_hc, ch4_kirigami, ch5
+from granular.studies.common import ChapterScene
 
 __all__ = ["Case", "case_of", "filled_entry", "CHAPTER_BLOCKS", "set_key", "observables",
            "work_precision", "fit_order", "FIXED_STEP", "SCIPY_METHODS"]
@@ -113,6 +115,11 @@ FIXED_STEP = {"verlet": 2, "yoshida4": 4}
 SCIPY_METHODS = ("DOP853", "LSODA", "Radau", "RK45", "BDF")
 #: forms of a scene entry (see the module docstring)
 FORMS = ("scene", "composite", "layered", "batch", "hollow", "kirigami", "ch5_map")
+#: the forms whose model a chapter builds: form -> the chapter's public scene function,
+#: ``f(spec, table, inputs, key) -> ChapterScene``
+CHAPTER_FORMS = {"composite": ch2.composite_scene, "layered": ch2.layered_scene,
+                 "hollow": ch4_hc.numerics_scene, "kirigami": ch4_kirigami.numerics_scene,
+                 "ch5_map": ch5.numerics_scene}
 
 #: attribute that marks a variable as a measurement of the machine (not gated)
 TIMING = {"nondeterministic": "timing"}
@@ -203,148 +210,45 @@ def case_of(name: str, entry: dict, materials: dict[str, Material] | None = None
     forms = [k for k in FORMS if k in entry]
     if len(forms) != 1:
         raise SceneError(key, f"needs exactly one of {', '.join(FORMS)}; got {forms}")
-    if "hollow" in entry:
-        return _hollow_case(name, entry["hollow"], table, inputs, contacts, speed, ratio,
-                            model, key)
-    if "kirigami" in entry:
-        return _kirigami_case(name, entry["kirigami"], table, contacts, speed, ratio,
-                              model, key)
-    if "ch5_map" in entry:
-        return _ch5_case(name, entry["ch5_map"], table, contacts, speed, ratio, model, key)
-    if "scene" in entry:
+    form = forms[0]
+    if form in CHAPTER_FORMS:
+        cs = CHAPTER_FORMS[form](entry[form], table, inputs, f"{key}.{form}")
+        return _case(name, cs, contacts, speed, ratio, model, key, batch=form == "ch5_map")
+    if form == "scene":
         sc = build_scene(entry["scene"], table)
-        s = sc.system
-        _check_contacts(contacts, s.n_links, key)
-        sp = (speed[0], speed[1], _distance(s, *speed)) if speed else None
-        return Case(name, [s], sc.duration, sc.numerics, contacts, contacts, sp, ratio,
-                    model, sc.hash)
-    if "batch" in entry:
-        b = entry["batch"]
-        if "vary" in b:
-            path = str(b["vary"]["key"])
-            vals = [float(v) for v in b["vary"]["values"]]
-        else:
-            path, vals = "striker.velocity", [float(v) for v in b["striker_velocities"]]
-        systems, hashes, num, dur = [], [], None, None
-        for v in vals:
-            raw = copy.deepcopy(b["base"])
-            set_key(raw, path, v, f"{key}.batch.vary.key")
-            sc = build_scene(raw, table)
-            systems.append(sc.system)
-            hashes.append(sc.hash)
-            num, dur = sc.numerics, sc.duration
-        _check_contacts(contacts, systems[0].n_links, key)
-        sp = (speed[0], speed[1], _distance(systems[0], *speed)) if speed else None
-        h = hashlib.sha256("".join(hashes).encode()).hexdigest()
-        return Case(name, systems, float(dur), num, contacts, contacts, sp, ratio, model,
-                    h, batch=True, parameters={path: np.array(vals)})
-    from granular.physics import composite as C
-    from granular.studies import ch2
-
-    if "composite" in entry:
-        comp = entry["composite"]
-        chain = {**comp["chain"], "_material_table": table}
-        p = ch2.particle_of(str(comp["configuration"]), float(comp["zeta"]), chain)
-        count = int(comp["count"])
-        st = comp["chain"]["striker"]
-        raw = ch2._scene(p, {**chain, "record_interval": 1e-6}, count, float(st["velocity"]),
-                         ch2._duration(p, chain, count))
+        cs = ChapterScene([sc.system], sc.duration, sc.numerics, sc.hash)
+        return _case(name, cs, contacts, speed, ratio, model, key)
+    b = entry["batch"]
+    if "vary" in b:
+        path = str(b["vary"]["key"])
+        vals = [float(v) for v in b["vary"]["values"]]
+    else:
+        path, vals = "striker.velocity", [float(v) for v in b["striker_velocities"]]
+    systems, hashes, num, dur = [], [], None, None
+    for v in vals:
+        raw = copy.deepcopy(b["base"])
+        set_key(raw, path, v, f"{key}.batch.vary.key")
         sc = build_scene(raw, table)
-        _check_contacts(contacts, sc.system.n_links, key)
-        sp = (speed[0], speed[1], _distance(sc.system, *speed)) if speed else None
-        return Case(name, [sc.system], sc.duration, sc.numerics, contacts, contacts, sp,
-                    ratio, model, sc.hash)
-    lay = entry["layered"]
-    chain = {**lay["chain"], "_material_table": table}
-    p = ch2.particle_of(str(lay["configuration"]), float(lay["zeta"]), chain)
-    st = lay["chain"]["striker"]
-    count = int(lay["count"])
-    lc = C.layered_chain(p, count, table[st["material"]], float(st["diameter"]),
-                         float(st["velocity"]), float(lay["F_ref"]))
-    _check_contacts(contacts, len(lc.contact_links), key)
-    links = [int(lc.contact_links[c]) for c in contacts]
-    sp = (speed[0], speed[1], (speed[1] - speed[0]) * p.diameter) if speed else None
-    h = hashlib.sha256(repr((p, float(lay["F_ref"]), count, lay["duration"])).encode()
-                       ).hexdigest()
-    return Case(name, [lc.system], float(lay["duration"]), ch2.LAYERS_NUMERICS, links,
-                contacts, sp, ratio, model, h)
+        systems.append(sc.system)
+        hashes.append(sc.hash)
+        num, dur = sc.numerics, sc.duration
+    h = hashlib.sha256("".join(hashes).encode()).hexdigest()
+    cs = ChapterScene(systems, float(dur), num, h, parameters={path: np.array(vals)})
+    return _case(name, cs, contacts, speed, ratio, model, key, batch=True)
 
 
-def _ch5_case(name: str, m: dict, table: dict[str, Material], contacts: list[int], speed,
-              ratio, model: str, key: str) -> Case:
-    """The ``ch5_map`` form: members of a Chapter 5 map (solid chains), built as the
-    chapter builds them (:func:`granular.studies.ch5.case_scene`) and run as one batch
-    at the longest member's run length."""
-    from granular.studies import ch5
-
-    cases = ch5.map_cases(m["map"], f"{key}.ch5_map.map")
-    if any(c.r_over_t is not None for c in cases):
-        raise SceneError(f"{key}.ch5_map.map.r_over_t", "solid chains only here (the "
-                                                        "tubes' calibration is not an "
-                                                        "input of the numerics study)")
-    cfg = {"chain": m["chain"]}
-    dur = max(ch5._duration(cfg, c.layers) * ch5._length_factor(c) for c in cases)
-    scenes = [build_scene(ch5.case_scene(c, cfg, table, ch5.Tubes(), dur), table)
-              for c in cases]
-    systems = [sc.system for sc in scenes]
-    _check_contacts(contacts, systems[0].n_links, key)
-    sp = (speed[0], speed[1], _distance(systems[0], *speed)) if speed else None
-    h = hashlib.sha256("".join(sc.hash for sc in scenes).encode()).hexdigest()
-    return Case(name, systems, float(dur), scenes[0].numerics, contacts, contacts, sp,
-                ratio, model, h, batch=True,
-                parameters={"mass": np.array([c.mass for c in cases]),
-                            "modulus": np.array([c.modulus for c in cases])})
-
-
-def _hollow_case(name: str, hc: dict, table: dict[str, Material], inputs, contacts: list[int],
-                 speed, ratio, model: str, key: str) -> Case:
-    """The ``hollow`` form: a Chapter 4.1 chain built as the chapter builds it."""
-    from granular.studies import ch4_hc
-
-    if not inputs:
-        raise SceneError(f"{key}.hollow", "needs the tube calibration dataset "
-                                          f"(results/contact_laws/{hc.get('calibration')}.nc) "
-                                          "as the rule's input")
-    with xr.open_dataset(inputs[0]) as f:
-        cal = f.load()
-    chain = dict(hc["chain"])
-    if chain.get("material") not in table:
-        raise SceneError(f"{key}.hollow.chain.material",
-                         f"unknown material {chain.get('material')!r}")
-    form = str(hc.get("form", "tabulated"))
-    if form not in ch4_hc.FORMS:
-        raise SceneError(f"{key}.hollow.form", f"must be one of {ch4_hc.FORMS}, got {form!r}")
-    sc_map, _m = ch4_hc.chain_scene(cal, chain, table[chain["material"]],
-                                    float(hc["r_over_t"]), int(hc["count"]),
-                                    float(hc["velocity"]), float(hc.get("mass_ratio", 1.0)),
-                                    form, float(hc["duration"]))
-    sc = build_scene(sc_map, table)
-    s = sc.system
-    _check_contacts(contacts, s.n_links, key)
-    sp = (speed[0], speed[1], _distance(s, *speed)) if speed else None
-    return Case(name, [s], sc.duration, sc.numerics, contacts, contacts, sp, ratio, model,
-                sc.hash)
-
-
-def _kirigami_case(name: str, kc: dict, table: dict[str, Material], contacts: list[int],
-                   speed, ratio, model: str, key: str) -> Case:
-    """The ``kirigami`` form: the Chapter 4.2 lantern chain struck at ``energy``."""
-    from granular.physics import kirigami as kg
-    from granular.studies import ch4_kirigami as k4
-
-    mod = k4.model_from_cfg({"model": kc["model"]}, table, f"{key}.kirigami")
-    energy = float(kc["energy"])
-    v = mod.velocity(energy)
-    s = kg.build_chain(mod.sheet, mod.chain, v)
-    duration = float(kc.get("duration", mod.duration))
-    _check_contacts(contacts, s.n_links, key)
-    # contact k is link k (0: striker on the first panel; then the cells' units); the
-    # front runs one cell, L0 plus the junction's panels, per unit
-    pitch = mod.sheet.L0 + mod.chain.panels_per_junction * mod.chain.panel_t
-    sp = (speed[0], speed[1], (speed[1] - speed[0]) * pitch / mod.sheet.hinges) \
-        if speed else None
-    h = hashlib.sha256(repr((mod.sheet, mod.chain, v, duration)).encode()).hexdigest()
-    return Case(name, [s], duration, mod.numerics, contacts, contacts, sp, ratio, model, h)
+def _case(name: str, cs: ChapterScene, contacts: list[int], speed, ratio, model: str,
+          key: str, batch: bool = False) -> Case:
+    """The :class:`Case` of a chapter's model: its observables' links and the speed's
+    centre distance."""
+    _check_contacts(contacts, cs.n_contacts, key)
+    sp = None
+    if speed:
+        i, j = speed
+        d = cs.distance(i, j) if cs.distance is not None else _distance(cs.systems[0], i, j)
+        sp = (i, j, d)
+    return Case(name, cs.systems, cs.duration, cs.numerics, [cs.link(c) for c in contacts],
+                contacts, sp, ratio, model, cs.hash, batch=batch, parameters=cs.parameters)
 
 
 def set_key(raw: dict, path: str, value: float, where: str) -> None:

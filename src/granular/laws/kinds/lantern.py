@@ -42,9 +42,9 @@ import math
 
 import numba as nb
 
-from granular.laws.registry import LawKind, register
+from granular.laws.base import Law, LawKind, increasing_inverse
 
-__all__ = ["LANTERN", "P_NAMES"]
+__all__ = ["KIND", "P_NAMES", "lantern_law"]
 
 P_NAMES = (("a", "m"), ("cos_theta0", "1"), ("K", "N m rad^-1"), ("Q_y", "N m"),
            ("K_h", "N m rad^-1"), ("k_d", "N m^-1"), ("theta_min", "rad"),
@@ -146,6 +146,20 @@ def _update(P, S, l, d):
 
 
 @nb.njit
+def _loading_energy(P, l, d):
+    return lantern_energy(P, l, d, 0.0)
+
+
+@nb.njit
+def _loading_force(P, l, d):
+    return lantern_force(P, l, d, 0.0)
+
+
+_energy_inverse = increasing_inverse(_loading_energy)
+_force_inverse = increasing_inverse(_loading_force)
+
+
+@nb.njit
 def _d_energy(P, l, e):
     # monotone compression from the unloaded state: the work is the energy function at
     # the initial state (the hardening branch is the loading path), increasing in d
@@ -158,15 +172,7 @@ def _d_energy(P, l, e):
         hi = 2.0 * hi + 1e-6
         if hi > 1e3:
             return math.inf
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if lantern_energy(P, l, mid, 0.0) < e:
-            lo = mid
-        else:
-            hi = mid
-        if hi - lo <= 1e-15 * hi:
-            break
-    return hi
+    return _energy_inverse(P, l, e, lo, hi)
 
 
 @nb.njit
@@ -181,41 +187,46 @@ def _d_force(P, l, F):
     for i in range(1, n + 1):
         x = d_full * i / n
         if lantern_force(P, l, x, 0.0) >= F:
-            lo = prev
-            hi = x
-            for _ in range(200):
-                mid = 0.5 * (lo + hi)
-                if lantern_force(P, l, mid, 0.0) < F:
-                    lo = mid
-                else:
-                    hi = mid
-            return hi
+            return _force_inverse(P, l, F, prev, x)
         prev = x
-    hi = d_full + F / P[l, 5]
-    lo = d_full
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if lantern_force(P, l, mid, 0.0) < F:
-            lo = mid
-        else:
-            hi = mid
-    return hi
+    return _force_inverse(P, l, F, d_full, d_full + F / P[l, 5])
 
 
-@nb.njit
-def _not_softening(P, l):  # noqa: ARG001
-    return False
+def lantern_law(a: float, cos_theta0: float, K: float, Q_y: float, K_h: float, k_d: float,
+               theta_min: float, k_max: float, plastic_rotation: float = 0.0,
+               name: str = "lantern unit") -> Law:
+    """The law of one folding unit from its geometry and hinge law (SI units, angles in
+    rad); the derived columns of ``P`` (see the module docstring) are formed here.
+
+    Parameters
+    ----------
+    a : float
+        Half petal length [m].
+    cos_theta0 : float
+        Cosine of the rest angle of the arms with the cell axis.
+    K, Q_y, K_h : float
+        Hinge stiffness [N m/rad], yield moment [N m], hardening [N m/rad], all petals.
+    k_d : float
+        Densification stiffness [N/m].
+    theta_min : float
+        Smallest arm angle [rad] (extension limit).
+    k_max : float
+        Bound of the tangent stiffness over the whole law [N/m] (the time step's).
+    plastic_rotation : float
+        Initial plastic hinge rotation [rad].
+    """
+    d_ext = 2.0 * a * (cos_theta0 - math.cos(theta_min))
+    H = K * K_h / (K - K_h)
+    return Law("lantern", (a, cos_theta0, K, Q_y, K_h, k_d, theta_min, k_max,
+                           math.acos(cos_theta0), d_ext,
+                           1.0 / (2.0 * a * math.sin(theta_min)), 1.0 / (2.0 * a),
+                           2.0 * a * cos_theta0, H),
+               (float(plastic_rotation),), name=name)
 
 
-@nb.njit
-def _unbounded(P, l):  # noqa: ARG001
-    return math.inf
-
-
-LANTERN = register(LawKind(
+KIND = LawKind(
     name="lantern", params=P_NAMES, n_state=1, state_names=("plastic_hinge_rotation",),
     bonded=True, force=_force, energy=_energy, stiffness=_stiffness, update=_update,
     approach_for_energy=_d_energy, approach_for_force=_d_force,
-    softening=_not_softening, valid_approach=_unbounded,
     description="kirigami lantern folding unit: petals folding at elastic-plastic hinges "
-                "(virtual work), then densification (Zhang sec. 4.2)"))
+                "(virtual work), then densification (Zhang sec. 4.2)")
