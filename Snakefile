@@ -9,16 +9,22 @@
 # workflow/schemas/<t>.schema.yaml and workflow/rules/<t>.smk (its rules, ending in a
 # rule named <t>). Every .smk of workflow/rules/ except the shared ones below is a
 # target, so adding one touches no shared file.
+import os
 import sys
 from pathlib import Path
 
 from snakemake.utils import min_version
 
 # The workflow runs the package beside it (src/granular), installed or not: a clone
-# works without `pip install -e .`, and a stale or foreign install cannot stand in for
-# this checkout's code. The jobs' script processes inherit this search path (Snakemake's
-# script preamble), so they import the same package.
-sys.path.insert(0, str(Path(workflow.basedir) / "src"))
+# works without `pip install -e .`, and a stale or foreign install (another checkout's
+# editable install) cannot stand in for this checkout's code. This process finds it
+# first on sys.path; the jobs' script processes through PYTHONPATH, which they inherit
+# and which comes before site-packages (Snakemake's script preamble only appends the
+# workflow's own paths to sys.path, after any installed package).
+_SRC = str(Path(workflow.basedir) / "src")
+sys.path.insert(0, _SRC)
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    [_SRC, *[p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != _SRC]])
 
 min_version("8.0")
 
