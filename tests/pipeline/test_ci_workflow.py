@@ -25,10 +25,10 @@ from .conftest import REPO, clone_run, dry_jobs, smk
 
 NUMERICS_SCENES = list(yaml.safe_load((REPO / "config" / "numerics.yaml").read_text())
                        ["numerics"]["scenes"])
-STUDY_RULES = {"ch1_study": 3, "ch2_study": 8, "ch3_study": 3, "ch4_kirigami_study": 6,
+STUDY_RULES = {"ch1_study": 3, "ch2_study": 9, "ch3_study": 3, "ch4_kirigami_study": 6,
                "ch4_hc_study": 8, "numerics_study": len(NUMERICS_SCENES),
-               # Chapter 5's CI maps: 13 in one job each, one in two chunks
-               "ch5_study": 3, "ch5_whole_map": 13, "ch5_chunk": 2}
+               # Chapter 5's CI maps: 13 in one job each, one in two chunks; 3 studies
+               "ch5_study": 16, "ch5_chunk": 2}
 
 
 def test_every_chapter_ran_and_a_second_run_has_nothing_to_do(ci_run):
@@ -137,8 +137,9 @@ def test_editing_a_dissertation_number_reruns_no_simulation(ci_run, tmp_path):
     work = clone_run(ci_run, tmp_path / "paper_edit")
     _edit(work / "config" / "paper_values.yaml", "value: 521.25", "value: 522.5")
     jobs = dry_jobs(work)
-    assert not any(rule.endswith("_study") for rule in jobs), jobs
-    assert jobs.get("ch3_table") == 3 and jobs.get("paper_vs_pipeline") == 1, jobs
+    assert not any(rule.endswith(("_study", "_chunk", "_merge")) for rule in jobs), jobs
+    # the chapter's figures and tables that show the number, and the paper table
+    assert jobs == {"ch3_render": 1, "summary": 1, "timing": 1, "all": 1}, jobs
     smk(work, "--cores", "2")
     t3 = (work / "results" / "tables" / "ch3" / "table3.csv").read_text()
     assert "522.5" in t3
@@ -170,9 +171,8 @@ def _jobs_after_edit(code_run: Path, module: str) -> dict[str, int]:
 
 def test_editing_a_figure_module_reruns_only_its_figures(code_run):
     jobs = _jobs_after_edit(code_run, "figures/ch2.py")
-    assert jobs["ch2_figure"] == 10 and jobs["ch2_values"] == 1, jobs
-    assert jobs["ch2_table1"] == 1 and jobs["ch2_table_speed_definitions"] == 1, jobs
-    assert not any(r.endswith("_study") or r.startswith(("ch1_", "ch3_")) for r in jobs), jobs
+    # Chapter 2's render job (its 11 figures, 2 tables and values), then the summary
+    assert jobs == {"ch2_render": 1, "summary": 1, "timing": 1, "all": 1}, jobs
 
 
 def test_editing_the_kernel_reruns_every_study(code_run):

@@ -67,7 +67,7 @@ def test_editing_one_parameter_reruns_only_its_study(built):
     try:
         jobs = _jobs(_smk(built, "ch1", "ch3", "-n").stdout)
         # only the shock study and what reads it; nothing of Chapter 3
-        assert jobs == {"ch1_study": 1, "ch1_fig4a": 1, "ch1_values": 1, "ch1": 1}, jobs
+        assert jobs == {"ch1_study": 1, "ch1_render": 1, "ch1": 1}, jobs
     finally:
         cfg.write_text(text)
 

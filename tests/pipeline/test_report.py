@@ -118,6 +118,25 @@ def test_every_inventory_figure_is_in_the_report(report):
             52, 53, 54, 56, 57, 59, 60, 63, 64, 65, 66} <= built
 
 
+def test_figure_kinds_match_the_inventory(report):
+    """Each figure's kind is declared once, in its target's table (workflow/rules/); the
+    report's label must say what INVENTORY.md says of that figure (or panel)."""
+    kinds = {(e["figure"], e["panel"]): e["kind"]
+             for e in rp.inventory_entries((REPO / "INVENTORY.md").read_text())}
+    checked = []
+    for p, r in browser.report_results(report).items():
+        if "/figures/" not in p or "/figures/numerics/" in p:
+            continue
+        m = re.fullmatch(r"fig(\d+)([a-z]*)", Path(p).stem)
+        if not m:
+            continue  # an added figure (Chapter 1's speed and width)
+        fig, tail = int(m.group(1)), m.group(2).removesuffix("m")  # fig8m: a variant
+        want = {kinds[(fig, c)] for c in tail if (fig, c) in kinds} or {kinds[(fig, "")]}
+        assert want == {r["labels"]["kind"]}, (p, want, r["labels"])
+        checked.append(p)
+    assert len(checked) == 54, sorted(checked)
+
+
 def test_captions_name_kind_and_model(report):
     results = browser.report_results(report)
     # the dissertation's figures (chapters and contact laws)

@@ -178,12 +178,12 @@ def test_repeat_starts_unloaded(model):
 
 
 @pytest.mark.parametrize("path,value,key,allowed", [
-    (("model", "sheet", "petals"), 2, "ch4_kirigami.model.sheet.petals", "[3, 64]"),
-    (("model", "measurement", "window"), 1.0, "ch4_kirigami.model.measurement.window",
+    (("model", "sheet", "petals"), 2, "model.sheet.petals", "[3, 64]"),
+    (("model", "measurement", "window"), 1.0, "model.measurement.window",
      "(0, 0.04]"),
     (("model", "chain", "panel", "material"), "steel", "chain.panel.material",
      "config/materials.yaml"),
-    (("energy", "energies"), [0.5, -1.0], "ch4_kirigami.energy.energies[1]", "(0, 1000]"),
+    (("energy", "energies"), [0.5, -1.0], "energy.energies[1]", "(0, 1000]"),
     (("model", "measurement", "alternatives", "filter_hz"), [1e4, 5e6],
      "measurement.alternatives.filter_hz[1]", "(0, 2.5e+06]"),
 ])

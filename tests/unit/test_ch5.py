@@ -173,15 +173,15 @@ def test_check_config_names_the_key():
     fam = {"tubes_brass": {"kind": "tube", "material": "brass_ch5", "r_over_t": [3, 4]}}
     cfg = {"chain": CHAIN, "maps": {"t": {"layers": 1, "r_over_t": [3, 5]}}}
     with pytest.raises(SceneError, match=r"maps\.t\.r_over_t.*R/t = 5"):
-        ch5.check_config(cfg, fam)
+        ch5.check_config(cfg, config={"contact_laws": {"families": fam}})
     cfg = {"chain": CHAIN, "maps": {"t": {"layers": 1, "mass": [1, 2], "chunks": 3}}}
     with pytest.raises(SceneError, match=r"maps\.t\.chunks.*\[1, 2\]"):
-        ch5.check_config(cfg, fam)
+        ch5.check_config(cfg, config={"contact_laws": {"families": fam}})
     cfg = {"chain": CHAIN, "maps": {"t": {"layers": 1, "mass": [1]}},
            "examples": {"speed_probes": {"launching": [2, 12], "receiving": [22, 28]},
                         "cases": {}}}
     with pytest.raises(SceneError, match=r"examples\.speed_probes\.launching"):
-        ch5.check_config(cfg, fam)
+        ch5.check_config(cfg, config={"contact_laws": {"families": fam}})
 
 
 def test_striker_law_variants_are_distinct():

@@ -19,7 +19,7 @@ import yaml
 from granular.base.errors import OutputError, SceneError
 from granular.base.safety import Limits, escape, load_yaml, read_text, show
 from granular.io.atomic import TEMP_SUFFIX, check_output, write_atomic
-from granular.studies.checks import check_indices
+from granular.studies import ch1, ch2, ch3
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -320,9 +320,12 @@ def _config(chapter: str) -> dict:
     return yaml.safe_load((REPO / "config" / f"{chapter}.yaml").read_text())[chapter]
 
 
+CHAPTERS = {"ch1": ch1, "ch2": ch2, "ch3": ch3}
+
+
 @pytest.mark.parametrize("chapter", ["ch1", "ch2", "ch3"])
 def test_repository_configs_pass_the_index_checks(chapter):
-    check_indices(chapter, _config(chapter))
+    CHAPTERS[chapter].check_config(_config(chapter))
 
 
 BAD_INDICES = [
@@ -353,12 +356,6 @@ def test_out_of_range_indices_are_named(chapter, path, value, key, allowed):
         node = node[k]
     node[path[-1]] = value
     with pytest.raises(SceneError) as exc:
-        check_indices(chapter, cfg)
-    assert exc.value.key == key and allowed in exc.value.message
-
-    class WorkflowError(Exception):
-        pass
-
-    with pytest.raises(WorkflowError) as wexc:
-        check_indices(chapter, cfg, WorkflowError)
-    assert str(wexc.value).startswith(f"config {key}: ")
+        CHAPTERS[chapter].check_config(cfg)
+    # the key within the chapter's block (the workflow names the chapter in front)
+    assert f"{chapter}.{exc.value.key}" == key and allowed in exc.value.message

@@ -1,4 +1,9 @@
-# Shared helpers: config validation, material tracking, and the chapter registry.
+# Shared machinery: config validation, material tracking, code digests, and the table a
+# target fills in (target(), Study, Figure, Table, Values). The rules of every target are
+# made from its table by rules/targets.smk, so a target's own .smk file is its table.
+import math
+import re
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
@@ -7,15 +12,67 @@ from snakemake.utils import validate
 
 from granular.base.errors import SceneError
 from granular.base.materials import load_materials
+from granular.base.safety import load_yaml_file, show
 from granular.io.digest import code_digest
+from granular.io.provenance import config_digest
 from granular.scene import build_scene
-from granular.studies.checks import check_indices
 
-validate(config, "../schemas/config.schema.yaml")
+
+# ----------------------------------------------------------------------------- config
+def _config_error(where, message):
+    return WorkflowError(f"config {where}: {message}")
+
+
+def _check_files_for_duplicate_keys():
+    """Every config file as the package reads scenes: bounded, and a key given twice is
+    refused (PyYAML, which Snakemake uses, would keep the last one silently)."""
+    for path in [*workflow.configfiles]:
+        try:
+            load_yaml_file(path, str(path))
+        except SceneError as exc:
+            raise WorkflowError(f"config file {exc}") from None
+
+
+# YAML 1.1 reads 1.0e9 and 1e-3 as text (its floats need a dot and a signed exponent);
+# scenes accept them as numbers, and so does the config
+_FLOAT_TEXT = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+$")
+
+
+def _numbers_and_finite(node, where):
+    """The config with every number-like text as a number; refuses NaN and infinity
+    (JSON-schema bounds let NaN through, and infinity passes a lower bound)."""
+    if isinstance(node, dict):
+        return {k: _numbers_and_finite(v, f"{where}.{k}") for k, v in node.items()}
+    if isinstance(node, list):
+        return [_numbers_and_finite(v, f"{where}[{i}]") for i, v in enumerate(node)]
+    if isinstance(node, str) and _FLOAT_TEXT.match(node.strip()):
+        node = float(node)
+    if isinstance(node, float) and not math.isfinite(node):
+        raise _config_error(where, f"must be a finite number, got {show(node)}")
+    return node
+
+
+def _validate(section, schema, where):
+    """JSON-schema validation with a short message (Snakemake's dumps the whole schema)."""
+    try:
+        validate(section, schema)
+    except WorkflowError as exc:
+        text = str(exc)
+        m = re.search(r"ValidationError: (.*?)\n", text)
+        path = re.search(r"On instance(\[.*?\])?:", text)
+        key = where + (path.group(1).replace("']['", ".").replace("['", ".").strip("[]'")
+                       if path and path.group(1) else "")
+        raise _config_error(key, m.group(1) if m else text.splitlines()[0]) from None
+
+
+_check_files_for_duplicate_keys()
+for _key in list(config):
+    config[_key] = _numbers_and_finite(config[_key], _key)
+_validate(config, "../schemas/config.schema.yaml", "")
 for _chapter in CHAPTERS:
     if _chapter not in config:
         raise WorkflowError(f"config/{_chapter}.yaml: no top-level key {_chapter!r}")
-    validate(config[_chapter], f"../schemas/{_chapter}.schema.yaml")
+    _validate(config[_chapter], f"../schemas/{_chapter}.schema.yaml", _chapter)
 
 # The material table named by the config. Studies get the constants of the materials
 # they use through their params (materials_of), never through the environment.
@@ -35,16 +92,22 @@ def _scenes(node, path):
             yield from _scenes(val, f"{path}[{i}]")
 
 
-def check_scenes(chapter):
-    """Validate every scene of a chapter at parse time: a bad entry stops the workflow
-    before any job runs, with the key and the allowed range."""
-    for path, scene in _scenes(config[chapter], chapter):
+def check_target(name, module=None):
+    """Validate a target's config at parse time, so that a bad entry stops the workflow
+    before any job runs, naming the key and its allowed range: every scene it holds,
+    then its study module's own ``check_config(cfg, materials, config)`` (indices
+    against the chains they index, sweep sizes, cross-field rules)."""
+    for path, scene in _scenes(config[name], name):
         try:
             build_scene(scene, MATERIALS)
         except SceneError as exc:
-            raise WorkflowError(f"config {path}: {exc}") from None
-    # indices (probes, sensors, recorded contacts) against the chain they index
-    check_indices(chapter, config[chapter], WorkflowError)
+            raise _config_error(path, str(exc)) from None
+    check = getattr(module, "check_config", None) if module is not None else None
+    if check is not None:
+        try:
+            check(config[name], MATERIALS, config)
+        except SceneError as exc:
+            raise _config_error(f"{name}.{exc.key}", exc.message) from None
 
 
 def materials_of(node):
@@ -71,15 +134,15 @@ def materials_of(node):
 # The software environment of every rule (pip dependencies of the package), for
 # `--software-deployment-method conda`; paths in rules are relative to their .smk file.
 ENV = "../envs/granular.yaml"
-SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
+SCRIPTS = Path(workflow.basedir) / "scripts"
 
 
 def code(func, script):
     """Digest of the package code a rule runs, for ``params``.
 
-    ``func`` is the ``module:function`` the rule calls, ``script`` the glue script of
-    workflow/scripts/ that calls it (its own package imports count too). The digest
-    covers the module and what it imports from the package, transitively
+    ``func`` is the module (or ``module:function``) the rule calls, ``script`` the glue
+    script of workflow/scripts/ that calls it (its own package imports count too). The
+    digest covers the module and what it imports from the package, transitively
     (granular.io.digest): editing figures/ch2.py reruns the Chapter 2 renderers only,
     editing the kernel every study. Snakemake itself tracks the glue script.
     """
@@ -87,25 +150,119 @@ def code(func, script):
 
 
 def merged_cfg(chapter, shared, study):
-    """A study's params: the chapter's ``shared`` block merged with the study's own."""
+    """A study's config: the chapter's ``shared`` block merged with the study's own."""
     return {shared: config[chapter][shared], **config[chapter][study]}
 
 
-def paper_values_of(chapter):
-    """``{id: {value, pm}}`` of one chapter's entries of config/paper_values.yaml, for
-    the rules that set the dissertation's numbers beside the pipeline's (tables,
-    figure annotations). Studies never receive them: editing a dissertation number
-    reruns no simulation."""
+def paper_values_of(*chapters):
+    """``{id: {value, pm}}`` of chapters' entries of config/paper_values.yaml, for the
+    figures and tables that set the dissertation's numbers beside the pipeline's.
+    Studies never receive them: editing a dissertation number reruns no simulation."""
     with open(config["paper_values"]) as fh:
-        entries = yaml.safe_load(fh).get(chapter, [])
-    return {e["id"]: {"value": e.get("value"), "pm": e.get("pm")} for e in entries}
+        table = yaml.safe_load(fh)
+    return {e["id"]: {"value": e.get("value"), "pm": e.get("pm")}
+            for ch in chapters for e in table.get(ch, [])}
 
 
-# Filled by the chapters: every values file (for the paper-vs-pipeline table), every
-# study dataset (for the report's numerics page) and every table "chN/<name>" of
-# results/tables/ that the report shows (rule report_table, workflow/rules/report.smk).
-CHAPTER_VALUES = []
-STUDY_DATASETS = []
-REPORT_TABLES = []
-# report category of each target not named chN (its figures' and tables' section)
-TARGET_TITLES = {}
+# ----------------------------------------------------------------------------- tables
+@dataclass
+class Study:
+    """One dataset of a target, ``results/<target>/<name>.nc``.
+
+    cfg: its config slice (the study function's first argument; default the target's
+    block of that name); func: ``module:function`` (default
+    ``granular.studies.<target>:<name>``); inputs: datasets it builds on ("study" of the
+    same target or "target/study"); materials: the constants it receives (default those
+    its cfg names); chunks: run as that many chunk jobs and merged by ``merge``
+    (``module:function``) where > 1.
+    """
+
+    cfg: object = None
+    func: str = ""
+    inputs: list = field(default_factory=list)
+    materials: dict | None = None
+    chunks: int = 1
+    merge: str = ""
+
+
+@dataclass
+class Figure:
+    """One figure, ``results/figures/<target>/<name>.{png,pdf}``, drawn by ``func``
+    (default ``granular.figures.<target>:<name>``) from ``inputs`` (datasets), after
+    ``args`` (numbers of the config); ``paper``: it receives the target's paper values.
+    ``labels`` of the report (figure, kind: R, R*, S as in INVENTORY.md); its caption
+    is workflow/report/<target>/<caption or name>.rst."""
+
+    inputs: list
+    labels: dict
+    func: str = ""
+    paper: bool = False
+    args: list = field(default_factory=list)
+    caption: str = ""
+    subcategory: str = "Figures"
+
+
+@dataclass
+class Table:
+    """One table, ``results/tables/<target>/<name>.{csv,md}`` and its report page, made
+    by ``func`` (default ``granular.figures.<target>:<name>``) from ``inputs`` after
+    ``args``; caption workflow/report/<target>/tables/<name>.rst."""
+
+    inputs: list
+    func: str = ""
+    paper: bool = False
+    args: list = field(default_factory=list)
+
+
+@dataclass
+class Values:
+    """The target's numbers for the paper table, ``results/<target>/values.yaml``, from
+    ``inputs`` by ``func`` (default ``granular.figures.<target>:values``)."""
+
+    inputs: list
+    kwargs: dict = field(default_factory=dict)
+    func: str = ""
+
+
+@dataclass
+class Target:
+    name: str
+    title: str
+    studies: dict
+    figures: dict
+    tables: dict
+    values: Values | None
+    paper: dict
+
+
+#: every target's table, filled by its .smk file through target()
+TARGETS = {}
+
+
+def target(name, *, title, studies, figures=None, tables=None, values=None, paper=None):
+    """Register a target's table (its rules are made by rules/targets.smk)."""
+    studies = {k: (v if isinstance(v, Study) else Study(v)) for k, v in studies.items()}
+    for s, st in studies.items():
+        if st.cfg is None:
+            st.cfg = config[name][s]
+        st.func = _qualified(st.func or s, f"granular.studies.{name}")
+        if st.materials is None:
+            st.materials = materials_of(st.cfg)
+    TARGETS[name] = Target(name, title, studies, figures or {}, tables or {}, values,
+                           paper or {})
+    # a bare function name is one of the target's figures module
+    for items in (figures or {}, tables or {}):
+        for k, item in items.items():
+            item.func = _qualified(item.func or k, f"granular.figures.{name}")
+    if values is not None:
+        values.func = _qualified(values.func or "values", f"granular.figures.{name}")
+
+
+def _qualified(func, module):
+    return func if ":" in func else f"{module}:{func}"
+
+
+def dataset(owner, ref):
+    """Path of a dataset named in a table: "study" of ``owner`` or "target/study"."""
+    t, _, s = ref.rpartition("/")
+    return f"results/{t or owner}/{s}.nc"

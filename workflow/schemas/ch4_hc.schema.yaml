@@ -1,6 +1,6 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Chapter 4.1 section (config/ch4_hc.yaml). Indices are checked against the
-  chains by granular.studies.checks (check_ch4_hc).
+  chains by granular.studies.ch4_hc.check_config.
 type: object
 definitions:
   positive: {type: number, exclusiveMinimum: 0}

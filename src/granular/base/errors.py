@@ -9,7 +9,8 @@ maps them to exit codes: :class:`SceneError` 2 (bad input), :class:`RunRefused` 
 
 from __future__ import annotations
 
-__all__ = ["GranularError", "SceneError", "RunRefused", "OutputError", "Interrupted"]
+__all__ = ["GranularError", "SceneError", "RunRefused", "OutputError", "DatasetError",
+           "Interrupted"]
 
 
 class GranularError(Exception):
@@ -50,6 +51,25 @@ class OutputError(GranularError, OSError):
         The output path as the user gave it.
     message : str
         What failed, e.g. ``"cannot create a file in /proc (No such file or directory)"``.
+    """
+
+    def __init__(self, path: str, message: str) -> None:
+        self.path = path
+        self.message = message
+        super().__init__(f"{path}: {message}")
+
+
+class DatasetError(GranularError):
+    """A dataset a pipeline job reads is not the one it expects (unreadable, another
+    study's, or made with other settings or code).
+
+    Parameters
+    ----------
+    path : str
+        The dataset's path.
+    message : str
+        What is wrong and what was done about it, e.g. ``"holds ch1/shock, not
+        ch1/speed_sweep; moved aside to ... (rerun to rebuild it)"``.
     """
 
     def __init__(self, path: str, message: str) -> None:

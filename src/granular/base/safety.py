@@ -167,6 +167,10 @@ def read_text(path: str | Path, key: str, limits: Limits = LIMITS) -> str:
                               f"offset {exc.start})") from None
 
 
+class _DuplicateKey(yaml.constructor.ConstructorError):
+    """A mapping names one key twice."""
+
+
 class _Constructor(yaml.constructor.SafeConstructor):
     """SafeConstructor whose integers are bounded in length (refused, not truncated)."""
 
@@ -179,6 +183,26 @@ class _Constructor(yaml.constructor.SafeConstructor):
                 None, None, f"an integer of {digits} digits; at most {self.max_int_digits}",
                 node.start_mark)
         return super().construct_yaml_int(node)
+
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        """A mapping whose keys are all different: a key given twice is refused (PyYAML
+        keeps the last value silently, so a scene's second ``duration`` would win)."""
+        if isinstance(node, yaml.MappingNode):
+            self.flatten_mapping(node)
+            seen: dict[Any, Any] = {}
+            for key_node, _value in node.value:
+                k = self.construct_object(key_node, deep=False)
+                try:
+                    first = seen.get(k)
+                except TypeError:  # an unhashable key: SafeConstructor refuses it below
+                    continue
+                if first is not None:
+                    raise _DuplicateKey(
+                        None, None, f"the key {escape(str(k), 60)!r} is given twice (first "
+                        f"at {_line(first)})", key_node.start_mark)
+                seen[k] = key_node.start_mark
+        return super().construct_mapping(node, deep=deep)
 
 
 _Constructor.add_constructor("tag:yaml.org,2002:int", _Constructor.construct_yaml_int)
@@ -289,6 +313,8 @@ def load_yaml(text: str, key: str, limits: Limits = LIMITS) -> Any:
             return loader.get_single_data()
         finally:
             loader.dispose()
+    except _DuplicateKey as exc:
+        raise SceneError(key, f"{_line(exc.problem_mark)}: {exc.problem}") from None
     except yaml.MarkedYAMLError as exc:
         what = exc.problem or exc.context or "invalid YAML"
         raise SceneError(key, f"{_line(exc.problem_mark)}: not valid YAML "

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from granular.base.errors import OutputError
+from granular.base.errors import DatasetError, OutputError
 from granular.base.version import __version__
 from granular.core.results import BatchResult, RunResult
 from granular.io.atomic import write_atomic
@@ -24,7 +24,7 @@ from granular.io.variables import attrs
 from granular.laws import registry
 
 __all__ = ["to_dataset", "batch_dataset", "write_netcdf", "provenance", "git_commit",
-           "study_attrs"]
+           "study_attrs", "open_study", "CHECKED_ATTRS"]
 
 
 @lru_cache(maxsize=1)
@@ -266,3 +266,66 @@ def study_attrs(results: list[RunResult], hashes: list[str], name: str) -> dict:
                       "Systems (PhD dissertation, dir. J. Xu)",
         "Conventions": "CF-1.10",
     }
+
+
+#: the attributes a pipeline job's dataset carries and a reader checks (:func:`open_study`)
+CHECKED_ATTRS = ("study", "config_digest", "code_digest")
+
+
+def open_study(path: str | Path, expect: dict | None = None, load: bool = True) -> xr.Dataset:
+    """Load a dataset a pipeline job reads, after checking it is the one it expects.
+
+    A reader that trusted its input would fail inside a figure with a ``KeyError``
+    (another study's file) or a chain of HDF tracebacks (a truncated file), and the file
+    would stay to fail again. Here a bad file fails in one line that names it, and is
+    moved aside (``<name>.rejected``) so that the next run of the workflow rebuilds it.
+
+    Parameters
+    ----------
+    path : str or Path
+        The dataset.
+    expect : dict, optional
+        What it must carry (:data:`CHECKED_ATTRS`): ``study`` (``<target>/<name>``), and
+        the ``config_digest`` and ``code_digest`` of the job that writes it. None: only
+        readability is checked.
+    load : bool
+        False: the attributes only (an empty Dataset that carries them), for readers of
+        the provenance.
+
+    Raises
+    ------
+    DatasetError
+        Missing, unreadable, another study's, or made with other settings or code.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise DatasetError(str(path), "missing; rerun the workflow to make it")
+    try:
+        if load:
+            ds = xr.load_dataset(p, engine="netcdf4")
+        else:
+            with xr.open_dataset(p, engine="netcdf4") as f:
+                ds = xr.Dataset(attrs=dict(f.attrs))
+    except (OSError, ValueError, RuntimeError, KeyError) as exc:
+        reason = str(exc).splitlines()[0][:120] if str(exc) else type(exc).__name__
+        raise DatasetError(str(path), f"not a readable netCDF file ({reason}); "
+                                      + _set_aside(p)) from None
+    for key in CHECKED_ATTRS if expect else ():
+        want, got = expect.get(key), ds.attrs.get(key)
+        if want is not None and got != want:
+            what = ("holds study " + (f"{got}" if got else "(none named)") + f", not {want}"
+                    if key == "study" else
+                    f"was made with other {'settings' if key == 'config_digest' else 'code'}"
+                    f" ({key} {got or '(none)'}, expected {want})")
+            raise DatasetError(str(path), f"{what}; " + _set_aside(p))
+    return ds
+
+
+def _set_aside(p: Path) -> str:
+    """Move a rejected dataset aside (nothing is deleted), so the workflow rebuilds it."""
+    target = p.with_name(p.name + ".rejected")
+    try:
+        os.replace(p, target)
+    except OSError as exc:
+        return f"delete it and rerun (could not move it aside: {exc.strerror})"
+    return f"moved aside to {target.name}; rerun the workflow to rebuild it"

@@ -22,6 +22,7 @@ import xarray as xr
 
 from granular.base.errors import SceneError
 from granular.base.materials import Material
+from granular.base.safety import show
 from granular.core.results import RunResult
 from granular.core.settings import Record
 from granular.io.dataset import study_attrs, to_dataset
@@ -30,8 +31,60 @@ from granular.measures import waves
 from granular.numerics.integrate import run
 from granular.physics import theory
 from granular.scene import Scene, build_scene
+from granular.studies.common import (
+    increasing,
+    int_list,
+    integer,
+    n_contacts,
+    n_particles,
+    study_block,
+    within,
+)
 
 __all__ = ["solitary", "speed_sweep", "shock", "chain_constants"]
+
+
+def check_config(cfg: dict, materials: dict | None = None, config: dict | None = None
+                 ) -> None:
+    """Chapter 1: ``solitary.probes`` (recorded particles), ``speed_sweep.probes``
+    (particles i < j; contact j is recorded), ``shock.probe_upstream < shock.probe``
+    (contacts)."""
+    sol = cfg.get("solitary")
+    if isinstance(sol, dict) and "probes" in sol:
+        n = n_particles(sol.get("scene", {}))
+        if n is not None:
+            probes = int_list(sol["probes"], "solitary.probes")
+            if len(probes) < 2:
+                raise SceneError("solitary.probes", "needs at least two particles (the speed "
+                                                    f"is taken between the last two), got "
+                                                    f"{probes}")
+            within(probes, "solitary.probes", 1, n, f"particles of the {n}-particle chain")
+            rec = sol["scene"].get("record", {}) if isinstance(sol["scene"], dict) else {}
+            recorded = rec.get("particles", "all") if isinstance(rec, dict) else "all"
+            if isinstance(recorded, list):
+                for k, p in enumerate(probes):
+                    if p not in recorded:
+                        raise SceneError(f"solitary.probes[{k}]", f"particle {p} is not in "
+                                         f"scene.record.particles {show(recorded)}")
+    sw, base, n = study_block(cfg, "speed_sweep", "probes")
+    if n is not None:
+        probes = int_list(sw["probes"], "speed_sweep.probes", 2)
+        increasing(probes, "speed_sweep.probes")
+        # particle j's contact (j, j+1) is recorded too
+        within(probes, "speed_sweep.probes", 1, n_contacts(base, n) - 1,
+                f"particles of the {n}-particle chain whose right contact exists")
+    sh, base, n = study_block(cfg, "shock", "probe")
+    if n is not None:
+        last = n_contacts(base, n) - 1
+        up = integer(sh.get("probe_upstream", 0), "shock.probe_upstream")
+        probe = integer(sh["probe"], "shock.probe")
+        what = f"contacts of the {n}-particle chain"
+        within([up], "shock.probe_upstream", 0, last, what, False)
+        within([probe], "shock.probe", 0, last, what, False)
+        if not up < probe:
+            raise SceneError("shock.probe_upstream", f"must be below shock.probe ({probe}),"
+                                                     f" got {up}")
+
 
 
 def chain_constants(scene: Scene) -> dict[str, float]:

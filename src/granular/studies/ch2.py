@@ -50,12 +50,72 @@ from granular.measures.humps import first_hump, hump_width
 from granular.numerics.integrate import run
 from granular.physics import composite as C
 from granular.scene import build_scene
-from granular.studies.common import ChapterScene
+from granular.studies.common import ChapterScene, increasing, int_list, within
 
 __all__ = [
     "references", "validation", "maps", "core_shell_sweep", "sandwich_sweep",
     "core_shell_layers", "sandwich_layers", "static", "particle_of", "mechanics",
 ]
+
+
+_CH2_PROBED = ("references", "maps", "core_shell_sweep", "sandwich_sweep",
+               "core_shell_layers", "sandwich_layers")
+
+
+def check_config(cfg: dict, materials: dict | None = None, config: dict | None = None
+                 ) -> None:
+    """Chapter 2 (``chain`` merged into each study, wall at the end): ``probes``
+    contacts i < j in [1, count]; ``references.speed_pairs`` likewise;
+    ``validation.sensors`` contacts in [1, count] of every Table 1 row;
+    ``maps.region`` in [1, count - 1]."""
+    chain = cfg.get("chain", {}) if isinstance(cfg.get("chain"), dict) else {}
+    for study in _CH2_PROBED:
+        block = cfg.get(study)
+        if not isinstance(block, dict):
+            continue
+        merged = {**chain, **block}
+        try:
+            count = int(merged["count"])
+        except (KeyError, TypeError, ValueError):
+            continue
+        where = study if "probes" in block else "chain"
+        if "probes" in merged:
+            probes = int_list(merged["probes"], f"{where}.probes", 2)
+            increasing(probes, f"{where}.probes")
+            within(probes, f"{where}.probes", 1, count,
+                    f"contacts of the {count}-particle chain")
+        if study == "references" and "speed_pairs" in block:
+            if not isinstance(block["speed_pairs"], list):
+                raise SceneError("references.speed_pairs", "must be a list of [i, j] pairs")
+            for k, pr in enumerate(block["speed_pairs"]):
+                key = f"references.speed_pairs[{k}]"
+                pair = int_list(pr, key, 2)
+                increasing(pair, key)
+                within(pair, key, 1, count, f"contacts of the {count}-particle chain")
+        if study == "maps" and "region" in block:
+            region = int_list(block["region"], "maps.region", 2)
+            if region[0] > region[1]:
+                raise SceneError("maps.region", f"must be [lo, hi] with lo <= hi, got {region}")
+            within(region, "maps.region", 1, count - 1,
+                    f"contacts between particles of the {count}-particle chain")
+    val = cfg.get("validation")
+    if isinstance(val, dict) and "sensors" in val:
+        sensors = int_list(val["sensors"], "validation.sensors")
+        if len(sensors) < 2:
+            raise SceneError("validation.sensors", "needs at least two contacts (the speed is "
+                                                   f"taken between the first two), got {sensors}")
+        if sensors[1] <= sensors[0]:
+            raise SceneError("validation.sensors", f"the first two must be increasing, got "
+                                                   f"{sensors}")
+        rows = val.get("table1", [])
+        for r, row in enumerate(rows if isinstance(rows, list) else []):
+            try:
+                count = int(row["count"])
+            except (KeyError, TypeError, ValueError):
+                continue
+            within(sensors, "validation.sensors", 1, count,
+                    f"contacts of the {count}-particle chain of validation.table1[{r}]")
+
 
 CORE_SHELL = ("S-W", "W-S")
 SANDWICH = ("S-W-S", "W-S-W")

@@ -51,8 +51,43 @@ from granular.numerics.integrate import choose_dt, run
 from granular.physics import equivalence as eq
 from granular.physics import theory
 from granular.scene import build_scene
+from granular.studies.common import increasing, int_list, integer, n_particles, within
 
 __all__ = ["hump_peak", "chain_scene", "sensor", "groups", "decay"]
+
+
+def check_config(cfg: dict, materials: dict | None = None, config: dict | None = None
+                 ) -> None:
+    """Chapter 3: ``sensor.sensors`` particles in [1, N - 1] (both neighbouring contacts
+    inside the chain), ``groups.wave_probes`` particles 1 <= i < j <= N,
+    ``decay.contacts`` in [1, N], ``decay.gap.after`` in [1, N - 1]."""
+    sen = cfg.get("sensor")
+    if isinstance(sen, dict) and "sensors" in sen:
+        n = n_particles(sen.get("base", {}))
+        if n is not None:
+            sensors = int_list(sen["sensors"], "sensor.sensors", 2)
+            within(sensors, "sensor.sensors", 1, n - 1, f"particles of the {n}-particle chain "
+                                                         "with both contacts in it")
+    gr = cfg.get("groups")
+    if isinstance(gr, dict) and "wave_probes" in gr:
+        n = n_particles(gr.get("base", {}))
+        if n is not None:
+            probes = int_list(gr["wave_probes"], "groups.wave_probes", 2)
+            increasing(probes, "groups.wave_probes")
+            within(probes, "groups.wave_probes", 1, n, f"particles of the {n}-particle chain")
+    dec = cfg.get("decay")
+    if isinstance(dec, dict):
+        n = n_particles(dec.get("base", {}))
+        if n is not None:
+            if "contacts" in dec:
+                contacts = int_list(dec["contacts"], "decay.contacts")
+                within(contacts, "decay.contacts", 1, n, f"contacts of the {n}-particle chain")
+            gap = dec.get("gap")
+            if isinstance(gap, dict) and "after" in gap:
+                after = integer(gap["after"], "decay.gap.after")
+                within([after], "decay.gap.after", 1, n - 1,
+                        f"a particle of the {n}-particle chain with a right neighbour", False)
+
 
 
 # ----------------------------------------------------------------------------- helpers

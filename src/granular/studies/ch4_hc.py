@@ -42,12 +42,40 @@ from granular.measures.mitigation import optimum
 from granular.mechanics.calibrated import calibrated_range, geometry_of, law_spec
 from granular.numerics.integrate import run
 from granular.scene import build_scene
-from granular.studies.common import ChapterScene
+from granular.studies.common import ChapterScene, int_list, integer, within
 
 __all__ = ["chain_scene", "numerics_scene", "measure", "velocity", "mass_ratio", "thickness",
            "length",
            "validation", "stress", "gravity",
            "text_exponent", "FORMS"]
+
+
+def check_config(cfg: dict, materials: dict | None = None, config: dict | None = None
+                 ) -> None:
+    """Chapter 4.1: every chain has at least 15 particles (the speed is taken between
+    particles 6 and 11 and mu is reported up to N - 4, through particle 16 at N = 20);
+    ``mass_ratio.probes`` particles in [1, N - 4]."""
+    val = cfg.get("validation")
+    if isinstance(val, dict) and "sensors" in val and "count" in val:
+        n = int(val["count"])
+        within(int_list(val["sensors"], "validation.sensors"), "validation.sensors", 1, n - 1,
+                f"contacts between particles of the {n}-particle chain")
+    for study in ("velocity", "mass_ratio", "thickness", "length", "text_exponent",
+                  "stress", "gravity"):
+        block = cfg.get(study)
+        if not isinstance(block, dict):
+            continue
+        for key in ("count", "count_long"):
+            if key in block:
+                n = integer(block[key], f"{study}.{key}")
+                within([n], f"{study}.{key}", 15, 10**5,
+                        "particles (speed between 6 and 11, mu up to N - 4)", False)
+        if study == "mass_ratio" and "probes" in block and "count" in block:
+            n = int(block["count"])
+            probes = int_list(block["probes"], "mass_ratio.probes")
+            within(probes, "mass_ratio.probes", 1, n - 4,
+                    f"particles of the {n}-particle chain before the last four")
+
 
 FORMS = ("tabulated", "power")
 #: the chapter's step, set from the work-precision study (target numerics, scene

@@ -238,14 +238,20 @@ def numerics_scene(spec: dict, table: dict[str, Material], inputs=(),
                         distance=lambda i, j: (j - i) * pitch / mod.sheet.hinges)
 
 
-def check_config(cfg: dict, materials: dict[str, Material]) -> None:
+def check_config(cfg: dict, materials: dict[str, Material], config: dict | None = None
+                 ) -> None:
     """Parse-time check of the whole chapter config (every study's model and lists):
-    raises :class:`SceneError` naming the key and the allowed range."""
-    Model(_get(cfg, "model", "ch4_kirigami", dict), materials, "ch4_kirigami.model")
+    raises :class:`SceneError` naming the key (within the chapter's block) and the
+    allowed range. ``config``: the whole workflow config (unused here)."""
+    if not isinstance(cfg.get("model"), dict):
+        raise SceneError("model", f"required: a mapping, got {show(cfg.get('model'))}")
+    Model(cfg["model"], materials, "model")
     en = lambda v, k: _number(v, k, 0.0, 1e3, "J")  # noqa: E731
     for study in ("energy", "cells", "petals", "hinges", "repeat", "sensitivity"):
-        block = _get(cfg, study, "ch4_kirigami", dict)
-        w = f"ch4_kirigami.{study}"
+        if not isinstance(cfg.get(study), dict):
+            raise SceneError(study, f"required: a mapping, got {show(cfg.get(study))}")
+        block = cfg[study]
+        w = study
         if study == "energy":
             _list(block, "energies", w, en)
         else:

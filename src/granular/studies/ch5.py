@@ -143,21 +143,26 @@ def _rts(spec: dict) -> list[float]:
     return [] if v is None else ([float(x) for x in v] if isinstance(v, list) else [float(v)])
 
 
-def check_config(cfg: dict, families: dict) -> None:
+def check_config(cfg: dict, materials: dict[str, Material] | None = None,
+                 config: dict | None = None) -> None:
     """Parse-time checks: every R/t is calibrated, chunks and probes fit their chains.
 
     Parameters
     ----------
     cfg : dict
         The ``ch5`` config slice.
-    families : dict
-        ``contact_laws.families`` of the config (the calibrations the rules read).
+    materials : dict, optional
+        Material table (unused here).
+    config : dict
+        The whole workflow config: its ``contact_laws.families`` are the calibrations
+        the rules read.
 
     Raises
     ------
     SceneError
         Naming the key and what is allowed.
     """
+    families = (config or {}).get("contact_laws", {}).get("families", {})
     chain = cfg["chain"]
     R = 0.5 * float(chain["a"])
     rt1 = R / float(chain["thickness"])

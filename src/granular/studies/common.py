@@ -1,5 +1,12 @@
 """What the chapters' studies share.
 
+The index checks of the chapters' ``check_config`` (probes, sensors, recorded contacts
+are plain numbers of ``config/<chapter>.yaml``; a number beyond the chain would only
+fail after the study has simulated), each raising
+:class:`~granular.base.errors.SceneError` naming the key and the allowed range.
+Numbering (docs/scenes.md): particles 1..N, contact k joins bodies k and k+1, contact 0
+the striker or piston, contact N the wall (when there is one).
+
 :class:`ChapterScene` is how a chapter hands one of its models to the work-precision
 study (:mod:`granular.studies.numerics`): each chapter whose model is not a plain scene
 mapping offers a public ``numerics_scene`` function that builds it exactly as the
@@ -11,13 +18,17 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
+from granular.base.errors import SceneError
+from granular.base.safety import show
 from granular.core.settings import Numerics
 from granular.core.system import System
 
-__all__ = ["ChapterScene"]
+__all__ = ["ChapterScene", "n_particles", "study_block", "n_contacts", "int_list", "integer",
+           "within", "increasing"]
 
 
 @dataclass
@@ -63,3 +74,59 @@ class ChapterScene:
     def link(self, contact: int) -> int:
         """Link index of a contact."""
         return int(contact if self.contact_links is None else self.contact_links[contact])
+
+
+# ----------------------------------------------------------------------------- checks
+def n_particles(scene: Any) -> int | None:
+    """Particles of a scene mapping (None when it cannot tell: the scene checks report)."""
+    try:
+        return sum(int(g["count"]) for g in scene["particles"])
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def study_block(cfg: dict, study: str, key: str) -> tuple[dict, dict, int | None]:
+    """A study block, its ``base`` scene and the scene's particle count (None when the
+    block has no ``key`` or the count cannot be told)."""
+    block = cfg.get(study)
+    if not isinstance(block, dict) or key not in block:
+        return {}, {}, None
+    base = block.get("base", {})
+    return block, base, n_particles(base)
+
+
+def n_contacts(scene: Any, n: int) -> int:
+    end = scene.get("end") if isinstance(scene, dict) else None
+    wall = isinstance(end, dict) and end.get("type") == "wall"
+    return n + 1 if wall else n
+
+
+def int_list(x: Any, key: str, count: int | None = None) -> list[int]:
+    if not isinstance(x, list) or (count is not None and len(x) != count) or not x:
+        what = f"a list of {count} integers" if count else "a non-empty list of integers"
+        raise SceneError(key, f"must be {what}, got {show(x)}")
+    out = []
+    for k, v in enumerate(x):
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise SceneError(f"{key}[{k}]", f"must be an integer, got {show(v)}")
+        out.append(v)
+    return out
+
+
+def integer(x: Any, key: str) -> int:
+    if isinstance(x, bool) or not isinstance(x, int):
+        raise SceneError(key, f"must be an integer, got {show(x)}")
+    return x
+
+
+def within(values: list[int], key: str, lo: int, hi: int, what: str,
+            indexed: bool = True) -> None:
+    for k, v in enumerate(values):
+        if not lo <= v <= hi:
+            raise SceneError(f"{key}[{k}]" if indexed else key,
+                             f"must be in [{lo}, {hi}] ({what}), got {v}")
+
+
+def increasing(values: list[int], key: str) -> None:
+    if any(b <= a for a, b in zip(values, values[1:], strict=False)):
+        raise SceneError(key, f"must be increasing (i < j), got {values}")

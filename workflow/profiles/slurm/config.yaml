@@ -2,8 +2,9 @@
 #   pip install snakemake-executor-plugin-slurm
 #   snakemake --profile workflow/profiles/slurm                  everything
 #   snakemake ch3 --profile workflow/profiles/slurm              one chapter
-# Every study (a sweep of one chapter) is one SLURM job, every figure and table one
-# short job. Set your account and partition on the command line or here, e.g.
+# Every study (a sweep of one chapter) is one SLURM job; each target's figures, tables
+# and values are one more (its render job). Set your account and partition on the
+# command line or here, e.g.
 #   --default-resources slurm_account=myproject slurm_partition=compute
 # (leave them out where the cluster has defaults). Resources below are measured upper
 # bounds on a 2-core machine with a 1.5x margin; runtime in minutes, memory in MB.
@@ -26,9 +27,9 @@ set-resources:
   ch3_study:
     runtime: 15
     mem_mb: 2000
-  ch2_figure:
+  ch2_render:
     runtime: 10
     mem_mb: 4000
-  report_numerics:
+  summary:
     runtime: 10
     mem_mb: 3000
