@@ -59,7 +59,7 @@ _DESCRIPTION = ("Run a granular chain described in a YAML scene file and write a
                 "dataset, or check the scene. Exit status: 0 success, 2 bad input, 3 run "
                 "refused by the numerical checks, 4 output not writable, 130/143 "
                 "interrupted (SIGINT/SIGTERM), 1 internal error.")
-_EPILOG = "Scene format and examples: README.md, section 'Running your own chain'."
+_EPILOG = "Scene format and examples: docs/scenes.md."
 
 
 class _UsageError(Exception):

@@ -1,6 +1,6 @@
 """Hostile input, output paths and signals against ``granular run`` / ``granular check``.
 
-Every case runs the real command line in a subprocess and asserts the README's
+Every case runs the real command line in a subprocess and asserts docs/scenes.md's
 promises: the exit status of its kind (2 input, 3 numerical refusal, 4 I/O, 130/143
 signals), exactly one line on stderr starting with ``granular:``, no traceback, control
 characters escaped, nothing written, an existing output byte-identical, no temporary

@@ -376,7 +376,7 @@ def test_dashpot_on_a_bond_is_second_order():
 def test_contact_dashpot_is_first_order_at_the_switch_on(steel):
     # the Eq. 14 dashpot acts only while a contact is closed, so its force jumps by
     # c (v_l - v_r) when a contact closes: a fixed step is first order across the jump
-    # (README, Numerics). This pins that known limitation: halving dt halves the error.
+    # (docs/numerics.md). This pins that known limitation: halving dt halves the error.
     s = sphere_chain(steel, 12, R, V0, wall=True, dashpot=np.full(13, 300.0))
     e = _end_velocity_errors(s, 0.5e-3, (100, 200, 400))
     assert e[0] / e[1] == pytest.approx(2.0, rel=0.1), e

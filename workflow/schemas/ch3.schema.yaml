@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Chapter 3 section (config/ch3.yaml).
 type: object
 definitions:
-  scene: {type: object, description: "a scene mapping (README, Scene files)"}
+  scene: {type: object, description: "a scene mapping (docs/scenes.md, Scene format)"}
   material:
     description: "a material name of config/materials.yaml or inline {E, rho, nu}"
     oneOf:

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Numerics section (config/numerics.yaml), the work-precision study.
 type: object
 definitions:
-  scene: {type: object, description: "a scene mapping (README, Scene files)"}
+  scene: {type: object, description: "a scene mapping (docs/scenes.md, Scene format)"}
   tolerances:
     type: array
     minItems: 1

@@ -207,6 +207,6 @@ def orders(*args) -> pd.DataFrame:
             "close (the force's second derivative is unbounded at touch), which limits "
             "the fourth-order composition; plastic hinges switch inside a step, which "
             "limits Verlet on the kirigami chain (it runs no order-4 method: the negative "
-            "substep would run the plastic flow backwards); see the README, section "
-            "Numerics.")
+            "substep would run the plastic flow backwards); see docs/numerics.md, "
+            "section The work-precision study.")
     return write_table(pd.DataFrame(rows), stem, note, floatfmt=".3g")

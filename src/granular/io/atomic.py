@@ -1,6 +1,6 @@
 """Atomic, interruptible file output.
 
-Promises (README, "Running your own chain"):
+Promises (docs/scenes.md, "Bad input, exit codes, interruption"):
 
 * **Atomic**: the data go to a temporary file beside the output, which replaces the
   output only once complete (``os.replace``). A failed or interrupted write leaves an

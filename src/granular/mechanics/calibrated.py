@@ -4,7 +4,7 @@ A calibration stores, per geometry, the force of one cylinder against ``w``, its
 diametral compression (:mod:`granular.mechanics.cylinders`). A link of the chain
 (centre-to-centre approach of two neighbours) reads it at ``2w``, a cylinder on a rigid
 wall at ``w``. The functions here return *scene law specs* (the mappings of the
-README's scene format), so the law a chain uses is part of its scene and its hash:
+scene format of docs/scenes.md), so the law a chain uses is part of its scene and its hash:
 
 * ``{law: tabulated, approach, force}`` -- the FE curve itself, (0, 0) first; a run
   whose approach leaves the last point records it (``RunResult.beyond_range``);

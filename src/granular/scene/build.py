@@ -2,7 +2,7 @@
 
 A scene is a mapping (from a YAML file, or a slice of the pipeline's config). Every
 entry is checked; the first problem raises :class:`~granular.base.errors.SceneError` naming
-its key and the allowed range. The format is documented in the README ("Scene files").
+its key and the allowed range. The format is documented in docs/scenes.md ("Scene format").
 
 Body and contact numbering
 --------------------------
@@ -490,7 +490,7 @@ def build_scene(raw: dict, materials: dict[str, Material] | None = None) -> Scen
     Parameters
     ----------
     raw : dict
-        The scene (see README, "Scene files").
+        The scene (docs/scenes.md, "Scene format").
     materials : dict, optional
         Material table; defaults to ``config/materials.yaml``.
 

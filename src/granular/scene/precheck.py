@@ -18,7 +18,7 @@ __all__ = ["TEXT_LIMITS", "SCENE_KEYS", "text", "precheck"]
 #: longest accepted text of each text key [characters]
 TEXT_LIMITS = {"name": 200, "description": 10_000}
 
-#: the keys of a scene (README, "Scene format")
+#: the keys of a scene (docs/scenes.md, "Scene format")
 SCENE_KEYS = {
     "name", "description", "particles", "striker", "piston", "end", "precompression",
     "gaps", "contacts", "friction", "gravity", "damping", "duration", "record", "numerics",
@@ -65,8 +65,8 @@ def precheck(raw: Any) -> None:
         The first problem, naming its key.
     """
     if not isinstance(raw, dict):
-        raise SceneError("scene", f"must be a mapping of scene keys (README, 'Scene "
-                                  f"format'), got {show(raw)}")
+        raise SceneError("scene", f"must be a mapping of scene keys (docs/scenes.md, "
+                                  f"'Scene format'), got {show(raw)}")
     unknown = sorted((k for k in raw if k not in SCENE_KEYS), key=str)
     if unknown:
         raise SceneError(show(unknown[0]) if not isinstance(unknown[0], str) else unknown[0],

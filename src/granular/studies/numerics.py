@@ -16,7 +16,7 @@ be converged by its difference from DOP853 at ``reference.check_rtol`` (stored a
 
 A scene is one config entry, in one of three forms:
 
-* ``scene``: a scene mapping (README, Scene format), run as it is;
+* ``scene``: a scene mapping (docs/scenes.md, Scene format), run as it is;
 * ``composite``: Chapter 2's chain of composite cylinders, one body per particle with
   the Palmgren law of its effective modulus (the model of the chapter's sweeps):
   ``{configuration, zeta, count, chain}`` with ``chain`` as the ``chain`` block of
@@ -46,7 +46,7 @@ A scene is one config entry, in one of three forms:
   plastic flow backwards): the study runs velocity Verlet only, against Verlet at
   ``reference.verlet_safety`` (checked against ``reference.verlet_check_safety``).
 
-Observables (``observables``; contact indices as in the README's numbering, for a
+Observables (``observables``; contact indices numbered as in docs/scenes.md, for a
 batch in every member):
 
 * ``contacts``: peak contact force [N] and its time [s] (the *arrival time*: the time
@@ -141,7 +141,7 @@ class Case:
     links : list of int
         Links (per member) whose peaks the observables use, in observable order.
     contacts : list of int
-        The contact index of each entry of ``links`` (README numbering).
+        The contact index of each entry of ``links`` (docs/scenes.md, Numbering).
     speed : tuple of (int, int, float) or None
         Contacts i, j and their centre distance [m].
     ratio : tuple of (int, int) or None
