@@ -135,7 +135,8 @@ def numerics_html(rows: list[dict]) -> str:
         body.append("<tr>" + "".join(cells) + "</tr>")
     text = ("<p>Every dataset's own checks (the largest over its runs): relative energy "
             "error (refused above 1e-6), smallest stability margin dt_crit/dt (refused "
-            "below 5), smallest and largest time step. See docs/numerics.md, What every run knows about itself.</p>")
+            "below 5), smallest and largest time step. See docs/numerics.md, What every "
+            "run knows about itself.</p>")
     return page("Numerics of every run", text + f"<table><tr>{head}</tr>"
                 + "\n".join(body) + "</table>")
 
