@@ -146,7 +146,13 @@ def code(func, script):
     (granular.io.digest): editing figures/ch2.py reruns the Chapter 2 renderers only,
     editing the kernel every study. Snakemake itself tracks the glue script.
     """
-    return code_digest(func, scripts=(SCRIPTS / f"{script}.py",))
+    key = (func.split(":")[0], script)
+    if key not in _DIGESTS:
+        _DIGESTS[key] = code_digest(key[0], scripts=(SCRIPTS / f"{script}.py",))
+    return _DIGESTS[key]
+
+
+_DIGESTS = {}  # (module, script) -> digest: a parse asks for the same ones many times
 
 
 def merged_cfg(chapter, shared, study):

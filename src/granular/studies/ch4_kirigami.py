@@ -30,7 +30,6 @@ from dataclasses import replace
 
 import numpy as np
 import xarray as xr
-from scipy.signal import butter, sosfiltfilt
 
 from granular.base.errors import RunRefused, SceneError
 from granular.base.materials import Material
@@ -284,6 +283,10 @@ def accelerations(res: RunResult, sys_nodes: tuple[int, int]) -> tuple[np.ndarra
 def _lowpass(x: np.ndarray, fs: float, fc: float | None) -> np.ndarray:
     if fc is None:
         return x
+    # imported here: scipy.signal costs 1.6 s of CPU to import, and only the
+    # sensitivity study's filtered readings need it
+    from scipy.signal import butter, sosfiltfilt
+
     sos = butter(4, fc, btype="low", fs=fs, output="sos")
     return sosfiltfilt(sos, x)
 
