@@ -272,3 +272,67 @@ def dataset(owner, ref):
     """Path of a dataset named in a table: "study" of ``owner`` or "target/study"."""
     t, _, s = ref.rpartition("/")
     return f"results/{t or owner}/{s}.nc"
+
+
+# ----------------------------------------------------------------------------- rules
+# what the rules of rules/targets.smk and rules/summary.smk ask of the tables
+def _study_params(t, name):
+    """What a study job receives, and what the datasets it writes must carry."""
+    st = TARGETS[t].studies[name]
+    return st.cfg, st.materials, code(st.func.split(":")[0], "study")
+
+
+def expected(path):
+    """``{study, config_digest, code_digest}`` a dataset written by a study rule carries
+    (scripts/study.py writes them; readers check them, granular.io.dataset.open_study)."""
+    t, name = Path(path).parent.name, Path(path).stem
+    st = TARGETS[t].studies[name]
+    if st.chunks > 1:
+        cfg, mats, digest = ({"name": name, "chunks": st.chunks}, {},
+                             code(st.merge.split(":")[0], "study"))
+    else:
+        cfg, mats, digest = _study_params(t, name)
+    return {"study": f"{t}/{name}", "config_digest": config_digest(cfg, mats),
+            "code_digest": digest}
+
+
+# report() of Snakemake, under a name its parser does not take for the report: keyword
+_report = report
+
+
+def _inputs_of(t, refs):
+    return [dataset(t, r) for r in refs]
+
+
+def _producers():
+    """Every job of a full build as ``{job: (benchmark file, [jobs it waits for])}``: the
+    graph the timing page finds the critical path in."""
+    jobs = {}
+
+    def producer(path):
+        t, name = Path(path).parent.name, Path(path).stem
+        return f"{t}_merge/{name}" if TARGETS[t].studies[name].chunks > 1 else \
+            f"{t}_study/{name}"
+
+    for t in TARGETS.values():
+        for s, st in t.studies.items():
+            deps = [producer(p) for p in _inputs_of(t.name, st.inputs)]
+            if st.chunks > 1:
+                chunks = [f"{t.name}_chunk/{s}.{k}" for k in range(st.chunks)]
+                for c in chunks:
+                    jobs[c] = deps
+                jobs[f"{t.name}_merge/{s}"] = chunks
+            else:
+                jobs[f"{t.name}_study/{s}"] = deps
+        if rules_exist(f"{t.name}_render"):
+            paths = sorted({p for r in (*t.figures.values(), *t.tables.values(),
+                                        *([t.values] if t.values else []))
+                            for p in _inputs_of(t.name, r.inputs)})
+            jobs[f"{t.name}_render/render"] = [producer(p) for p in paths]
+    jobs["summary/summary"] = [producer(p) for p in STUDY_DATASETS] + [
+        f"{t.name}_render/render" for t in TARGETS.values() if t.values is not None]
+    return {j: (f"results/benchmarks/{j}.tsv", deps) for j, deps in jobs.items()}
+
+
+def rules_exist(name):
+    return hasattr(rules, name)

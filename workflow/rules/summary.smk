@@ -33,40 +33,6 @@ rule summary:
         "../scripts/summary.py"
 
 
-def _producers():
-    """Every job of a full build as ``{job: (benchmark file, [jobs it waits for])}``: the
-    graph the timing page finds the critical path in."""
-    jobs = {}
-
-    def producer(path):
-        t, name = Path(path).parent.name, Path(path).stem
-        return f"{t}_merge/{name}" if TARGETS[t].studies[name].chunks > 1 else \
-            f"{t}_study/{name}"
-
-    for t in TARGETS.values():
-        for s, st in t.studies.items():
-            deps = [producer(p) for p in _inputs_of(t.name, st.inputs)]
-            if st.chunks > 1:
-                chunks = [f"{t.name}_chunk/{s}.{k}" for k in range(st.chunks)]
-                for c in chunks:
-                    jobs[c] = deps
-                jobs[f"{t.name}_merge/{s}"] = chunks
-            else:
-                jobs[f"{t.name}_study/{s}"] = deps
-        if rules_exist(f"{t.name}_render"):
-            paths = sorted({p for r in (*t.figures.values(), *t.tables.values(),
-                                        *([t.values] if t.values else []))
-                            for p in _inputs_of(t.name, r.inputs)})
-            jobs[f"{t.name}_render/render"] = [producer(p) for p in paths]
-    jobs["summary/summary"] = [producer(p) for p in STUDY_DATASETS] + [
-        f"{t.name}_render/render" for t in TARGETS.values() if t.values is not None]
-    return {j: (f"results/benchmarks/{j}.tsv", deps) for j, deps in jobs.items()}
-
-
-def rules_exist(name):
-    return hasattr(rules, name)
-
-
 rule timing:
     input:
         [getattr(rules, t).input for t in CHAPTERS],

@@ -7,35 +7,7 @@
 #                plotting stack instead of one per figure
 #   <t>          the target: its datasets and everything it renders
 # Every job writes a benchmark file (results/benchmarks/<rule>/<name>.tsv: wall and CPU
-# time, memory), which the timing page of the report joins (rules/report.smk).
-
-
-def _study_params(t, name):
-    """What a study job receives, and what the datasets it writes must carry."""
-    st = TARGETS[t].studies[name]
-    return st.cfg, st.materials, code(st.func.split(":")[0], "study")
-
-
-def expected(path):
-    """``{study, config_digest, code_digest}`` a dataset written by a study rule carries
-    (scripts/study.py writes them; readers check them, granular.io.dataset.open_study)."""
-    t, name = Path(path).parent.name, Path(path).stem
-    st = TARGETS[t].studies[name]
-    if st.chunks > 1:
-        cfg, mats, digest = ({"name": name, "chunks": st.chunks}, {},
-                             code(st.merge.split(":")[0], "study"))
-    else:
-        cfg, mats, digest = _study_params(t, name)
-    return {"study": f"{t}/{name}", "config_digest": config_digest(cfg, mats),
-            "code_digest": digest}
-
-
-# report() of Snakemake, under a name its parser does not take for the report: keyword
-_report = report
-
-
-def _inputs_of(t, refs):
-    return [dataset(t, r) for r in refs]
+# time, memory), which the timing page of the report joins (rules/summary.smk).
 
 
 for _t in TARGETS.values():
