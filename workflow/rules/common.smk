@@ -38,12 +38,21 @@ def _check_files_for_duplicate_keys():
 _FLOAT_TEXT = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+$")
 
 
+#: the longest list a config may hold: the longest sweep of the full configuration has
+#: 21 values (a Chapter 5 map's axis); a list of thousands is a typing slip or a study
+#: of days, refused before it starts
+MAX_LIST = 1000
+
+
 def _numbers_and_finite(node, where):
     """The config with every number-like text as a number; refuses NaN and infinity
-    (JSON-schema bounds let NaN through, and infinity passes a lower bound)."""
+    (JSON-schema bounds let NaN through, and infinity passes a lower bound) and lists
+    longer than MAX_LIST."""
     if isinstance(node, dict):
         return {k: _numbers_and_finite(v, f"{where}.{k}") for k, v in node.items()}
     if isinstance(node, list):
+        if len(node) > MAX_LIST:
+            raise _config_error(where, f"a list of {len(node)} values; at most {MAX_LIST}")
         return [_numbers_and_finite(v, f"{where}[{i}]") for i, v in enumerate(node)]
     if isinstance(node, str) and _FLOAT_TEXT.match(node.strip()):
         node = float(node)

@@ -32,6 +32,8 @@ from granular.numerics.integrate import run
 from granular.physics import theory
 from granular.scene import Scene, build_scene
 from granular.studies.common import (
+    below,
+    distinct,
     increasing,
     int_list,
     integer,
@@ -48,7 +50,7 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
                  ) -> None:
     """Chapter 1: ``solitary.probes`` (recorded particles), ``speed_sweep.probes``
     (particles i < j; contact j is recorded), ``shock.probe_upstream < shock.probe``
-    (contacts)."""
+    (contacts), each sweep's values once, the bisection's ``lo < hi``."""
     sol = cfg.get("solitary")
     if isinstance(sol, dict) and "probes" in sol:
         n = n_particles(sol.get("scene", {}))
@@ -84,7 +86,12 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
         if not up < probe:
             raise SceneError("shock.probe_upstream", f"must be below shock.probe ({probe}),"
                                                      f" got {up}")
-
+    for study, sweep in (("speed_sweep", "exponents"), ("speed_sweep", "striker_velocities"),
+                         ("shock", "etas")):
+        distinct((cfg.get(study) or {}).get(sweep), f"{study}.{sweep}")
+    bis = (cfg.get("shock") or {}).get("bisection")
+    if isinstance(bis, dict):
+        below(bis.get("lo"), bis.get("hi"), "shock.bisection.lo", "shock.bisection.hi")
 
 
 def chain_constants(scene: Scene) -> dict[str, float]:

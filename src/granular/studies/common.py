@@ -28,7 +28,7 @@ from granular.core.settings import Numerics
 from granular.core.system import System
 
 __all__ = ["ChapterScene", "n_particles", "study_block", "n_contacts", "int_list", "integer",
-           "within", "increasing"]
+           "within", "increasing", "distinct", "below"]
 
 
 @dataclass
@@ -130,3 +130,27 @@ def within(values: list[int], key: str, lo: int, hi: int, what: str,
 def increasing(values: list[int], key: str) -> None:
     if any(b <= a for a, b in zip(values, values[1:], strict=False)):
         raise SceneError(key, f"must be increasing (i < j), got {values}")
+
+
+def distinct(values: Any, key: str) -> None:
+    """A sweep names each value once (a repeated value runs the same chain twice and
+    draws one point over another)."""
+    if not isinstance(values, list):
+        return
+    seen: dict[Any, int] = {}
+    for k, v in enumerate(values):
+        if v in seen:
+            raise SceneError(f"{key}[{k}]", f"repeats {show(v)} (already at [{seen[v]}]); "
+                                            "each value of a sweep once")
+        seen[v] = k
+
+
+def below(lo: Any, hi: Any, key_lo: str, key_hi: str) -> None:
+    """``lo < hi`` of a bracket (a bisection's bounds, a window)."""
+    try:
+        ok = float(lo) < float(hi)
+    except (TypeError, ValueError):
+        return  # the schema names a value that is not a number
+    if not ok:
+        raise SceneError(key_lo, f"must be below {key_hi} ({show(hi)}), got {show(lo)}")
+
