@@ -28,9 +28,9 @@ def _check_files_for_duplicate_keys():
     refused (PyYAML, which Snakemake uses, would keep the last one silently)."""
     for path in [*workflow.configfiles]:
         try:
-            load_yaml_file(path, str(path))
+            load_yaml_file(path, "config file")
         except SceneError as exc:
-            raise WorkflowError(f"config file {exc}") from None
+            raise WorkflowError(str(exc)) from None
 
 
 # YAML 1.1 reads 1.0e9 and 1e-3 as text (its floats need a dot and a signed exponent);
