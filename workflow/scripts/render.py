@@ -21,7 +21,7 @@ with clock.imports():
 
     import yaml
 
-    from granular.base.errors import DatasetError
+    from granular.base.errors import GranularError
     from granular.io import report
     from granular.io.dataset import open_study
 
@@ -43,6 +43,7 @@ def function(name):
     return getattr(mod, func)
 
 
+item = {"outputs": []}
 try:
     with clock.compiling():
         for item in snakemake.params.make:
@@ -62,7 +63,15 @@ try:
                 report.write(item["outputs"][2],
                              report.page(md.stem, report.markdown_to_html(md.read_text())))
             logging.info("%s: %s", item["func"], ", ".join(item["outputs"]))
-except DatasetError as exc:
-    logging.error("%s", exc)
-    sys.exit(f"granular: {exc}")
+except (GranularError, OSError) as exc:
+    # a foreign or broken dataset, an unwritable or full results/: one line (Snakemake
+    # removes the outputs of the failed job, so none is left half-written)
+    if isinstance(exc, OSError):
+        # a write error (a full disk) names no file: name what was being made
+        where = exc.filename or " / ".join(item["outputs"][:2])
+        what = f"{where}: {exc.strerror or exc}"
+    else:
+        what = str(exc)
+    logging.error("%s", what)
+    sys.exit(f"granular: {what}")
 clock.write(snakemake.params.get("benchmark"))

@@ -17,7 +17,7 @@ with clock.imports():
     import sys
     import time
 
-    from granular.base.errors import DatasetError
+    from granular.base.errors import GranularError
     from granular.base.materials import Material
     from granular.io.dataset import open_study, write_netcdf
     from granular.io.provenance import job_provenance
@@ -33,19 +33,21 @@ kwargs = {"materials": table}
 try:
     for path in snakemake.input:  # datasets the study builds on: the ones it expects
         open_study(path, snakemake.params.expect.get(str(path)))
-except DatasetError as exc:
+    if len(snakemake.input):
+        kwargs["inputs"] = [str(p) for p in snakemake.input]
+    with clock.compiling():
+        with clock.imports():
+            fn = getattr(importlib.import_module(module), func)
+        ds = fn(snakemake.params.cfg, **kwargs)
+    ds.attrs.update(job_provenance(snakemake.params.cfg, snakemake.params.materials,
+                                   snakemake.params.code))
+    ds.attrs["study"] = snakemake.params.study
+    write_netcdf(ds, snakemake.output[0])
+except (GranularError, OSError) as exc:
+    # a refused run, a foreign input, a full disk: one line, and no output (the dataset
+    # is written atomically, so none is left half-written)
     logging.error("%s", exc)
     sys.exit(f"granular: {exc}")
-if len(snakemake.input):
-    kwargs["inputs"] = [str(p) for p in snakemake.input]
-with clock.compiling():
-    with clock.imports():
-        fn = getattr(importlib.import_module(module), func)
-    ds = fn(snakemake.params.cfg, **kwargs)
-ds.attrs.update(job_provenance(snakemake.params.cfg, snakemake.params.materials,
-                               snakemake.params.code))
-ds.attrs["study"] = snakemake.params.study
-write_netcdf(ds, snakemake.output[0])
 summary = f"{snakemake.output[0]}: {int(ds.attrs.get('n_runs', 1))} runs in " \
     f"{time.perf_counter() - t0:.1f} s"
 if "energy_error" in ds.attrs:  # dynamic runs; the FE calibrations have none

@@ -13,7 +13,7 @@ with clock.imports():
 
     import yaml
 
-    from granular.base.errors import DatasetError
+    from granular.base.errors import GranularError
     from granular.io import report
     from granular.io.dataset import open_study
     from granular.io.paper import load_paper_values, paper_vs_pipeline, write_table
@@ -37,7 +37,7 @@ try:
         a = open_study(path, snakemake.params.expect.get(str(path)), load=False).attrs
         rows.append({"dataset": path, "title": a.get("title", ""),
                      **{k: a.get(k) for k in report.NUMERICS_COLUMNS[2:]}})
-except DatasetError as exc:
+except (GranularError, OSError) as exc:
     logging.error("%s", exc)
     sys.exit(f"granular: {exc}")
 report.write(snakemake.output["numerics"], report.numerics_html(rows))
