@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import cholesky, solve_triangular
@@ -37,6 +38,114 @@ from granular.core.materials import Material
 from .mesh import QuarterMesh
 
 __all__ = ["Model", "Response", "build_model", "solve_linear", "solve_nonlinear"]
+
+
+@dataclass
+class _Pattern:
+    """Sparsity of the stiffness and the maps that fill it without sorting.
+
+    The element matrices of a model always land on the same entries, so the CSR
+    structure, the position of every element entry in it and the transposition map
+    are computed once (:func:`_pattern`) and every tangent is assembled straight into
+    its ``data`` array.
+
+    Attributes
+    ----------
+    indptr, indices : ndarray of int64, shapes (n_dofs + 1,), (nnz,)
+        CSR structure of the full (unconstrained) matrix, columns sorted in each row.
+        The element coupling is symmetric, so it is also the CSC structure.
+    rows : ndarray of int64, shape (nnz,)
+        Row of each stored entry.
+    scatter : ndarray of int64, shape (nb, nb, n_elements)
+        Position in ``data`` of element entry ``(i, j)`` of each element.
+    transpose : ndarray of int64, shape (nnz,)
+        ``data[transpose]`` is the data of the CSC layout (entry k holds
+        ``K[indices[k], rows[k]]``).
+    comp : ndarray of int64, shape (nb,)
+        Displacement component of each local basis function.
+    dx : ndarray, shape (n_elements, n_qp)
+        Quadrature weights times Jacobians [m^2], C-contiguous.
+    g : ndarray, shape (n_elements, n_qp, nb, 2)
+        Gradient of the scalar part of each local basis function [1/m], element-major
+        (the kernel reads one element's at a time).
+    """
+
+    indptr: np.ndarray
+    indices: np.ndarray
+    rows: np.ndarray
+    scatter: np.ndarray
+    transpose: np.ndarray
+    comp: np.ndarray
+    g: np.ndarray
+    dx: np.ndarray
+
+
+@dataclass
+class _Condensed:
+    """The small-strain stiffness of a model and its condensation on the contact
+    candidates, kept for the next :func:`solve_linear` of the same model (a range
+    search solves one model several times, a tube's small-strain curve solves the
+    mesh of its large-rotation one again).
+
+    Attributes
+    ----------
+    lam, mu : ndarray, shape (n_elements, n_qp)
+        Copies of the model's Lame parameters [Pa] these factors belong to.
+    free : ndarray of int
+        The model's free DOFs.
+    K : scipy.sparse.csr_matrix, shape (n_dofs, n_dofs)
+        Small-strain stiffness [N/m per unit length].
+    lu : SuperLU or None
+        Factorization of ``K[free][:, free]``.
+    X : ndarray or None, shape (n_free, n_cand)
+        Free-DOF displacements per unit upward force at each candidate [m/(N/m)].
+    L : ndarray or None, shape (n_cand, n_cand)
+        Lower Cholesky factor of the candidates' compliance ``X[cand]``.
+    """
+
+    lam: np.ndarray
+    mu: np.ndarray
+    free: np.ndarray
+    K: sp.csr_matrix
+    lu: object | None = None
+    X: np.ndarray | None = None
+    L: np.ndarray | None = None
+
+    def belongs_to(self, model: Model) -> bool:
+        return (np.array_equal(self.lam, model.lam) and np.array_equal(self.mu, model.mu)
+                and np.array_equal(self.free, model.free))
+
+
+# the stiffness and factorization of the last few meshes, shared by the models built on
+# one mesh with different candidate sets: (mesh, _Condensed without X and L)
+_SHARED: list[tuple[QuarterMesh, _Condensed]] = []
+_SHARED_SIZE = 3
+
+
+def _condensed(model: Model, factor: bool) -> _Condensed:
+    """The model's small-strain stiffness (and, with ``factor``, the factorization of
+    its free block), computed once per model and shared across models of one mesh."""
+    c = model.condensed
+    if c is None or not c.belongs_to(model):
+        c = None
+        for mesh, shared in _SHARED:
+            if mesh is model.mesh and shared.belongs_to(model):
+                c = _Condensed(lam=shared.lam, mu=shared.mu, free=shared.free, K=shared.K,
+                               lu=shared.lu)
+                break
+        if c is None:
+            c = _Condensed(lam=model.lam.copy(), mu=model.mu.copy(),
+                           free=model.free.copy(), K=_stiffness(model))
+            _SHARED.insert(0, (model.mesh, c))
+            del _SHARED[_SHARED_SIZE:]
+        model.condensed = c
+    if factor and c.lu is None:
+        f = model.free
+        c.lu = splu(c.K[f][:, f].tocsc())
+        for mesh, shared in _SHARED:
+            if mesh is model.mesh and shared.belongs_to(model) and shared.lu is None:
+                shared.lu = c.lu
+    return c
 
 
 @dataclass
@@ -67,6 +176,8 @@ class Model:
     cand_x: np.ndarray
     gap0: np.ndarray
     grads: np.ndarray | None = None  # basis gradients, cached by _nl_assemble
+    pattern: _Pattern | None = None  # sparsity and scatter maps, cached by _nl_assemble
+    condensed: _Condensed | None = None  # small-strain factors, cached by solve_linear
 
     @property
     def n_dofs(self) -> int:
@@ -239,22 +350,23 @@ def solve_linear(model: Model, w: np.ndarray, stresses: bool = True,
     """
     if method not in ("auto", "condensed", "active_set"):
         raise ValueError(f"method must be auto, condensed or active_set, got {method!r}")
-    K = _stiffness(model)
     w = np.asarray(w, dtype=float)
     if method == "active_set" or (method == "auto" and 30 * w.size < model.cand.size):
-        return _solve_active_set(model, K, w, stresses)
+        return _solve_active_set(model, _condensed(model, factor=False).K, w, stresses)
+    cond = _condensed(model, factor=True)
     f = model.free
-    Kff = K[f][:, f].tocsc()
-    lu = splu(Kff)
     pos = np.searchsorted(f, model.cand)
     if not np.array_equal(f[pos], model.cand):
         raise RuntimeError("a contact candidate is a fixed DOF")
-    B = np.zeros((f.size, model.cand.size))
-    B[pos, np.arange(model.cand.size)] = 1.0
-    X = lu.solve(B)  # free-DOF displacements per unit upward force at each candidate
-    C = X[pos, :]
-    C = 0.5 * (C + C.T)
-    L = cholesky(C, lower=True)
+    if cond.X is None:
+        B = np.zeros((f.size, model.cand.size))
+        B[pos, np.arange(model.cand.size)] = 1.0
+        # free-DOF displacements per unit upward force at each candidate
+        cond.X = cond.lu.solve(B)
+        C = cond.X[pos, :]
+        C = 0.5 * (C + C.T)
+        cond.L = cholesky(C, lower=True)
+    X, L = cond.X, cond.L
     out = _collect(len(w), len(model.mesh.radii))
     for i, wi in enumerate(np.asarray(w, dtype=float)):
         q = wi - model.gap0
@@ -344,8 +456,166 @@ def _response(w, out: dict) -> Response:
                     p0=out["p0"])
 
 
+def _pattern(model: Model) -> _Pattern:
+    """The model's sparsity pattern and scatter maps (see :class:`_Pattern`)."""
+    b = model.basis
+    if model.grads is None:
+        model.grads = np.array([b.basis[i][0].grad for i in range(b.Nbfun)])
+    G = model.grads  # (nb, 2, 2, nel, nq)
+    nb_ = G.shape[0]
+    # each vector basis function moves one component: its gradient has one nonzero row
+    comp = np.array([int(np.argmax(np.abs(G[i]).sum(axis=(1, 2, 3)))) for i in range(nb_)],
+                    dtype=np.int64)
+    for i in range(nb_):
+        if np.any(G[i, 1 - comp[i]] != 0.0):
+            raise ValueError("the compiled assembly needs a vector basis of scalar "
+                             "functions (one component per basis function)")
+    g = np.ascontiguousarray(np.stack([G[i, comp[i]] for i in range(nb_)]).transpose(2, 3, 0, 1))
+    dofs = np.asarray(b.element_dofs, dtype=np.int64)  # (nb, nel)
+    n = int(b.N)
+    rows = np.broadcast_to(dofs[:, None, :], (nb_, nb_, dofs.shape[1])).ravel()
+    cols = np.broadcast_to(dofs[None, :, :], (nb_, nb_, dofs.shape[1])).ravel()
+    keys = rows * n + cols
+    uniq, scatter = np.unique(keys, return_inverse=True)
+    r_u, c_u = uniq // n, uniq % n
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(r_u, minlength=n), out=indptr[1:])
+    transpose = np.searchsorted(uniq, c_u * n + r_u)
+    if not np.array_equal(uniq[transpose], c_u * n + r_u):
+        raise RuntimeError("element coupling is not symmetric")
+    return _Pattern(indptr=indptr, indices=c_u.astype(np.int64), rows=r_u.astype(np.int64),
+                    scatter=scatter.reshape(nb_, nb_, dofs.shape[1]).astype(np.int64),
+                    transpose=transpose.astype(np.int64), comp=comp, g=g,
+                    dx=np.ascontiguousarray(b.dx))
+
+
+@nb.njit(cache=True)
+def _svk_kernel(ue: np.ndarray, comp: np.ndarray, g: np.ndarray, lam: np.ndarray,
+                mu: np.ndarray, dx: np.ndarray, scatter: np.ndarray, data: np.ndarray,
+                r_e: np.ndarray) -> None:
+    """St. Venant-Kirchhoff tangent and internal force, element by element.
+
+    The formulas of :func:`_nl_assemble_reference` (``E = (H + H^T + H^T H)/2``,
+    ``S = lam tr(E) I + 2 mu E``, ``P = F S``, tangent ``A_abcd = delta_ac S_bd +
+    lam F_ab F_cd + mu (F_ad F_cb + (F F^T)_ac delta_bd)``) on one quadrature point at
+    a time, with basis function ``i`` moving component ``comp[i]`` only, so
+    ``k_ij = g_i . A[comp_i, :, comp_j, :] g_j dx``.
+
+    Parameters
+    ----------
+    ue : ndarray, shape (nel, nb)
+        Element displacements [m].
+    comp : ndarray of int64, shape (nb,)
+    g : ndarray, shape (nel, nq, nb, 2)
+        Scalar basis gradients [1/m].
+    lam, mu : ndarray, shape (nel, nq)
+        Lame parameters [Pa].
+    dx : ndarray, shape (nel, nq)
+        Quadrature weights times Jacobians [m^2].
+    scatter : ndarray of int64, shape (nb, nb, nel)
+        Position of each element entry in ``data``.
+    data : ndarray, shape (nnz,)
+        CSR data of the tangent [N/m], added to.
+    r_e : ndarray, shape (nel, nb)
+        Element internal forces [N], written.
+    """
+    nel, nbf = ue.shape
+    nq = dx.shape[1]
+    ke = np.zeros((nbf, nbf))
+    A = np.zeros((2, 2, 2, 2))
+    H = np.zeros((2, 2))
+    F = np.zeros((2, 2))
+    S = np.zeros((2, 2))
+    w = np.zeros((2, 2))
+    for e in range(nel):
+        ke[:, :] = 0.0
+        for i in range(nbf):
+            r_e[e, i] = 0.0
+        for q in range(nq):
+            H[:, :] = 0.0
+            for i in range(nbf):
+                c = comp[i]
+                H[c, 0] += ue[e, i] * g[e, q, i, 0]
+                H[c, 1] += ue[e, i] * g[e, q, i, 1]
+            for a in range(2):
+                for b in range(2):
+                    hh = H[0, a] * H[0, b] + H[1, a] * H[1, b]
+                    S[a, b] = 0.5 * (H[a, b] + H[b, a] + hh)  # E for now
+                    F[a, b] = H[a, b] + (1.0 if a == b else 0.0)
+            la, m2, wq = lam[e, q], 2.0 * mu[e, q], dx[e, q]
+            tr = S[0, 0] + S[1, 1]
+            for a in range(2):
+                for b in range(2):
+                    S[a, b] = m2 * S[a, b] + (la * tr if a == b else 0.0)
+            for a in range(2):
+                for c in range(2):
+                    ffac = F[a, 0] * F[c, 0] + F[a, 1] * F[c, 1]
+                    for b in range(2):
+                        for d in range(2):
+                            v = la * F[a, b] * F[c, d] + 0.5 * m2 * F[a, d] * F[c, b]
+                            if a == c:
+                                v += S[b, d]
+                            if b == d:
+                                v += 0.5 * m2 * ffac
+                            A[a, b, c, d] = v * wq
+            for i in range(nbf):
+                ci = comp[i]
+                g0, g1 = g[e, q, i, 0], g[e, q, i, 1]
+                p0 = F[ci, 0] * S[0, 0] + F[ci, 1] * S[1, 0]
+                p1 = F[ci, 0] * S[0, 1] + F[ci, 1] * S[1, 1]
+                r_e[e, i] += (p0 * g0 + p1 * g1) * wq
+                for c in range(2):
+                    for d in range(2):
+                        w[c, d] = g0 * A[ci, 0, c, d] + g1 * A[ci, 1, c, d]
+                for j in range(i, nbf):  # A_abcd = A_cdab: the upper triangle
+                    cj = comp[j]
+                    ke[i, j] += w[cj, 0] * g[e, q, j, 0] + w[cj, 1] * g[e, q, j, 1]
+        for i in range(nbf):
+            for j in range(i, nbf):
+                data[scatter[i, j, e]] += ke[i, j]
+            for j in range(i):
+                data[scatter[i, j, e]] += ke[j, i]
+
+
 def _nl_assemble(model: Model, u: np.ndarray) -> tuple[sp.csr_matrix, np.ndarray]:
     """Tangent stiffness and internal force of the St. Venant-Kirchhoff model at u.
+
+    Compiled (:func:`_svk_kernel`) and assembled into the model's fixed sparsity
+    pattern (:func:`_pattern`); the same tensors as :func:`_nl_assemble_reference` to
+    round-off (tested).
+
+    Parameters
+    ----------
+    model : Model
+    u : ndarray, shape (n_dofs,)
+        Displacements [m].
+
+    Returns
+    -------
+    K : scipy.sparse.csr_matrix, shape (n_dofs, n_dofs)
+        Tangent stiffness [N/m per unit length].
+    r : ndarray, shape (n_dofs,)
+        Internal force [N per unit length].
+    """
+    if model.pattern is None:
+        model.pattern = _pattern(model)
+    pat = model.pattern
+    b = model.basis
+    dofs = b.element_dofs
+    ue = np.ascontiguousarray(u[dofs].T)
+    data = np.zeros(pat.indices.size)
+    r_e = np.empty(dofs.shape[::-1])
+    _svk_kernel(ue, pat.comp, pat.g, np.ascontiguousarray(model.lam),
+                np.ascontiguousarray(model.mu), pat.dx, pat.scatter,
+                data, r_e)
+    K = sp.csr_matrix((data, pat.indices, pat.indptr), shape=(b.N, b.N), copy=False)
+    r = np.bincount(dofs.T.ravel(), weights=r_e.ravel(), minlength=b.N)
+    return K, r
+
+
+def _nl_assemble_reference(model: Model, u: np.ndarray) -> tuple[sp.csr_matrix, np.ndarray]:
+    """Tangent stiffness and internal force of the St. Venant-Kirchhoff model at u
+    (reference form of :func:`_nl_assemble`, kept to test the compiled one against).
 
     Vectorized over elements and quadrature points (one einsum each) instead of a
     form per pair of local basis functions: ``P = F S``, ``S = lam tr(E) I + 2 mu E``,
@@ -406,37 +676,49 @@ def solve_nonlinear(model: Model, w: np.ndarray, stresses: bool = True,
     """
     basis = model.basis
     lin = solve_linear(model, w, stresses=False)
+    if model.pattern is None:
+        model.pattern = _pattern(model)
     u = np.zeros(basis.N)
     out = _collect(len(w), len(model.mesh.radii))
     R = model.mesh.r_out
     y0 = basis.doflocs[1, model.cand]
+    # the tangent and residual at the current u: the converged state of one load (or
+    # sweep) is where the next one starts, so its assembly is used again
+    at_u = None
     for i, wi in enumerate(np.asarray(w, dtype=float)):
         active = model.cand_x < lin.half_width[i]
         for _sweep in range(50):
             presc = model.cand[active]
             unknown = np.setdiff1d(model.free, presc)
+            sub = _Restriction(model.pattern, unknown, basis.N)
             target = model.gap0[active] - wi  # node on the flat y = r_out - w
             lu = None
             last = np.inf
             for it in range(max_newton):
-                K, r = _nl_assemble(model, u)
+                K, r = at_u if at_u is not None else _nl_assemble(model, u)
+                at_u = (K, r)
                 dp = target - u[presc]
                 res_norm = np.linalg.norm(r[unknown])
                 if it > 0 and res_norm < rtol * max(
                         np.linalg.norm(r[presc]), 1e-300) and not dp.any():
                     break
-                Ku = K[unknown]
-                rhs = -r[unknown] - Ku[:, presc] @ dp
+                rhs = -r[unknown]
+                if dp.any():  # the held nodes move: K_{unknown, presc} dp
+                    v = np.zeros(basis.N)
+                    v[presc] = dp
+                    rhs -= (K @ v)[unknown]
                 # the factorization is reused while it still shrinks the residual
                 # tenfold per iteration (the tangent changes little within a load)
                 if lu is None or res_norm > 0.1 * last:
-                    lu = splu(Ku[:, unknown].tocsc())
+                    lu = splu(sub.csc(K.data))
                 last = res_norm
                 du = lu.solve(rhs)
                 u[unknown] += du
                 u[presc] = target
+                at_u = None
                 if it > 0 and np.abs(du).max() < 1e-10 * wi:
-                    _, r = _nl_assemble(model, u)
+                    K, r = _nl_assemble(model, u)
+                    at_u = (K, r)
                     break
             else:
                 raise RuntimeError(f"Newton did not converge at w = {wi:.3e} m")
@@ -455,3 +737,36 @@ def solve_nonlinear(model: Model, w: np.ndarray, stresses: bool = True,
         _store(out, i, model, np.maximum(p, 0.0), None, None, stresses, u_full=u.copy(),
                nonlinear=True)
     return _response(w, out)
+
+
+class _Restriction:
+    """The submatrix ``K[keep][:, keep]`` of a matrix on the model's pattern, in CSC
+    layout, without fancy indexing: the entries it keeps and their new indices are
+    found once per set ``keep`` and each tangent only gathers its data.
+
+    Parameters
+    ----------
+    pat : _Pattern
+    keep : ndarray of int, shape (m,)
+        Sorted DOFs that stay (the unknowns).
+    n : int
+        Number of DOFs of the full matrix.
+    """
+
+    def __init__(self, pat: _Pattern, keep: np.ndarray, n: int) -> None:
+        mask = np.zeros(n, dtype=bool)
+        mask[keep] = True
+        new = np.cumsum(mask) - 1
+        # CSC entry k of the full matrix: row pat.indices[k], column pat.rows[k]
+        sel = np.nonzero(mask[pat.rows] & mask[pat.indices])[0]
+        self._take = pat.transpose[sel]
+        self._indices = new[pat.indices[sel]].astype(np.int32)
+        self._indptr = np.zeros(keep.size + 1, dtype=np.int32)
+        np.cumsum(np.bincount(new[pat.rows[sel]], minlength=keep.size),
+                  out=self._indptr[1:])
+        self._m = int(keep.size)
+
+    def csc(self, data: np.ndarray) -> sp.csc_matrix:
+        """The submatrix of the CSR matrix with ``data`` on the pattern."""
+        return sp.csc_matrix((data[self._take], self._indices, self._indptr),
+                             shape=(self._m, self._m))
