@@ -183,11 +183,10 @@ def compress(section: Section, w: np.ndarray, nonlinear: bool = False,
     if h_min is None:
         h_min = max(b_lo / 20.0, 1e-9 * R)
     h_max = R / 8.0
-    mesh = quarter_mesh(section.radii, section.r_void, h_min=h_min, grading=grading,
-                        n_through=n_through, h_max=h_max)
     if x_contact is None:
         x_contact = 2.0 * b_hi + 20 * h_min
-    model = build_model(mesh, list(section.materials), x_contact=min(x_contact, 0.6 * R))
+    mesh, model = _mesh_and_model(section, float(h_min), float(grading), int(n_through),
+                                  float(h_max), float(min(x_contact, 0.6 * R)))
     solve = solve_nonlinear if nonlinear else solve_linear
     r: Response = solve(model, w, stresses=stresses)
     L = section.length
@@ -197,6 +196,32 @@ def compress(section: Section, w: np.ndarray, nonlinear: bool = False,
                             "h_min": float(h_min), "grading": float(grading),
                             "n_through": int(n_through),
                             "candidates": int(model.cand.size)})
+
+
+# the meshes and models of the last few compress calls: a study solves one section's
+# mesh again (a tube's small-strain curve beside its large-rotation one), and the model
+# keeps its small-strain factorization (granular.mechanics.fem.solve_linear)
+_MODELS: list[tuple[tuple, object, object]] = []
+_MODELS_SIZE = 3
+
+
+def _mesh_and_model(section: Section, h_min: float, grading: float, n_through: int,
+                    h_max: float, x_contact: float):
+    """The mesh and model of :func:`compress` (the same objects for the same inputs
+    while they are among the last few; both are deterministic in their inputs)."""
+    key = (section.radii, section.r_void, h_min, grading, n_through, h_max)
+    mesh = next((m for k, m, _ in _MODELS if k[:6] == key), None)
+    full = (*key, section.materials, x_contact)
+    for k, m, model in _MODELS:
+        if k == full:
+            return m, model
+    if mesh is None:
+        mesh = quarter_mesh(section.radii, section.r_void, h_min=h_min, grading=grading,
+                            n_through=n_through, h_max=h_max)
+    model = build_model(mesh, list(section.materials), x_contact=x_contact)
+    _MODELS.insert(0, (full, mesh, model))
+    del _MODELS[_MODELS_SIZE:]
+    return mesh, model
 
 
 def compress_over_forces(section: Section, force_range: tuple[float, float], points: int,
