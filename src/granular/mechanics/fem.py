@@ -35,6 +35,7 @@ from scipy.sparse.linalg import splu
 
 from granular.core.materials import Material
 
+from ._cholesky import NotPositiveDefinite, Symbolic
 from .mesh import QuarterMesh
 
 __all__ = ["Model", "Response", "build_model", "solve_linear", "solve_nonlinear"]
@@ -78,6 +79,7 @@ class _Pattern:
     comp: np.ndarray
     g: np.ndarray
     dx: np.ndarray
+    cholesky: _FreeCholesky | None = None  # the free block's symbolic Cholesky
 
 
 @dataclass
@@ -94,20 +96,22 @@ class _Condensed:
     free : ndarray of int
         The model's free DOFs.
     K : scipy.sparse.csr_matrix, shape (n_dofs, n_dofs)
-        Small-strain stiffness [N/m per unit length].
-    lu : SuperLU or None
-        Factorization of ``K[free][:, free]``.
+        Small-strain stiffness [N/m per unit length], on the model's pattern.
+    fac : Factor or SuperLU or None
+        Factorization of ``K[free][:, free]``: Cholesky with the candidates eliminated
+        last, or SuperLU where Cholesky met a non-positive pivot.
     X : ndarray or None, shape (n_free, n_cand)
-        Free-DOF displacements per unit upward force at each candidate [m/(N/m)].
+        With SuperLU only: free-DOF displacements per unit upward force at each
+        candidate [m/(N/m)].
     L : ndarray or None, shape (n_cand, n_cand)
-        Lower Cholesky factor of the candidates' compliance ``X[cand]``.
+        Lower Cholesky factor of the candidates' compliance ``E^T K^-1 E``.
     """
 
     lam: np.ndarray
     mu: np.ndarray
     free: np.ndarray
     K: sp.csr_matrix
-    lu: object | None = None
+    fac: object | None = None
     X: np.ndarray | None = None
     L: np.ndarray | None = None
 
@@ -116,36 +120,86 @@ class _Condensed:
                 and np.array_equal(self.free, model.free))
 
 
-# the stiffness and factorization of the last few meshes, shared by the models built on
-# one mesh with different candidate sets: (mesh, _Condensed without X and L)
+# the small-strain stiffness of the last few meshes, shared by the models built on one
+# mesh with different candidate sets
 _SHARED: list[tuple[QuarterMesh, _Condensed]] = []
 _SHARED_SIZE = 3
 
 
 def _condensed(model: Model, factor: bool) -> _Condensed:
-    """The model's small-strain stiffness (and, with ``factor``, the factorization of
-    its free block), computed once per model and shared across models of one mesh."""
+    """The model's small-strain stiffness (and, with ``factor``, its condensation on
+    the candidates), computed once per model; the stiffness is shared across models
+    of one mesh."""
     c = model.condensed
     if c is None or not c.belongs_to(model):
         c = None
         for mesh, shared in _SHARED:
             if mesh is model.mesh and shared.belongs_to(model):
-                c = _Condensed(lam=shared.lam, mu=shared.mu, free=shared.free, K=shared.K,
-                               lu=shared.lu)
+                c = _Condensed(lam=shared.lam, mu=shared.mu, free=shared.free, K=shared.K)
                 break
         if c is None:
             c = _Condensed(lam=model.lam.copy(), mu=model.mu.copy(),
-                           free=model.free.copy(), K=_stiffness(model))
+                           free=model.free.copy(), K=_small_strain_stiffness(model))
             _SHARED.insert(0, (model.mesh, c))
             del _SHARED[_SHARED_SIZE:]
         model.condensed = c
-    if factor and c.lu is None:
-        f = model.free
-        c.lu = splu(c.K[f][:, f].tocsc())
-        for mesh, shared in _SHARED:
-            if mesh is model.mesh and shared.belongs_to(model) and shared.lu is None:
-                shared.lu = c.lu
+    if factor and c.L is None:
+        _condense(model, c)
     return c
+
+
+def _small_strain_stiffness(model: Model) -> sp.csr_matrix:
+    """Small-strain stiffness [N/m per unit length]: the St. Venant-Kirchhoff tangent
+    at ``u = 0`` (``S = 0``, ``F = I``: ``A_abcd = lam d_ab d_cd + mu (d_ad d_cb +
+    d_ac d_bd)``, the form of :func:`_stiffness`), assembled on the model's pattern."""
+    return _nl_assemble(model, np.zeros(model.n_dofs))[0]
+
+
+def _condense(model: Model, c: _Condensed) -> None:
+    """The compliance of the candidates and its Cholesky factor ``c.L``.
+
+    The free block is factored with the candidates eliminated last, so the trailing
+    block ``T`` of its Cholesky factor gives the Schur complement ``T T^T`` of the
+    rest onto the candidates, the inverse of their compliance ``E^T K^-1 E`` -- no
+    solve per candidate. A tangent that is not positive definite (not met in
+    practice) falls back to SuperLU and one solve per candidate.
+    """
+    f = model.free
+    nc = model.cand.size
+    pos = np.searchsorted(f, model.cand)
+    if not np.array_equal(f[pos], model.cand):
+        raise RuntimeError("a contact candidate is a fixed DOF")
+    if model.pattern is None:
+        model.pattern = _pattern(model)
+    sub = _Restriction(model.pattern, f, model.n_dofs)
+    A = sub.csc(c.K.data)
+    try:
+        if model.pattern.cholesky is None:
+            model.pattern.cholesky = _FreeCholesky(model, c.K.data)
+        mmd = model.pattern.cholesky.sym.perm
+        last = np.zeros(f.size, dtype=bool)
+        last[pos] = True
+        sym = Symbolic(A.indptr, A.indices, np.concatenate([mmd[~last[mmd]], pos]))
+        fac = sym.factor(A.data)
+        if not np.array_equal(np.sort(sym.perm[-nc:]), np.sort(pos)):
+            raise NotPositiveDefinite("the candidates were not eliminated last")
+        which = np.full(f.size, -1, dtype=np.int64)
+        which[pos] = np.arange(nc)
+        k = which[sym.perm[-nc:]]  # candidate index of each trailing column
+        Tinv = solve_triangular(fac.tail(nc), np.eye(nc), lower=True)
+        C = np.empty((nc, nc))
+        C[np.ix_(k, k)] = Tinv.T @ Tinv
+        c.fac = fac
+    except NotPositiveDefinite:
+        lu = splu(A)
+        B = np.zeros((f.size, nc))
+        B[pos, np.arange(nc)] = 1.0
+        # free-DOF displacements per unit upward force at each candidate
+        c.X = lu.solve(B)
+        c.fac = lu
+        C = c.X[pos, :]
+    C = 0.5 * (C + C.T)
+    c.L = cholesky(C, lower=True)
 
 
 @dataclass
@@ -355,24 +409,27 @@ def solve_linear(model: Model, w: np.ndarray, stresses: bool = True,
         return _solve_active_set(model, _condensed(model, factor=False).K, w, stresses)
     cond = _condensed(model, factor=True)
     f = model.free
-    pos = np.searchsorted(f, model.cand)
-    if not np.array_equal(f[pos], model.cand):
-        raise RuntimeError("a contact candidate is a fixed DOF")
-    if cond.X is None:
-        B = np.zeros((f.size, model.cand.size))
-        B[pos, np.arange(model.cand.size)] = 1.0
-        # free-DOF displacements per unit upward force at each candidate
-        cond.X = cond.lu.solve(B)
-        C = cond.X[pos, :]
-        C = 0.5 * (C + C.T)
-        cond.L = cholesky(C, lower=True)
-    X, L = cond.X, cond.L
-    out = _collect(len(w), len(model.mesh.radii))
-    for i, wi in enumerate(np.asarray(w, dtype=float)):
+    L = cond.L
+    P = np.empty((w.size, model.cand.size))
+    for i, wi in enumerate(w):
         q = wi - model.gap0
         b = solve_triangular(L, q, lower=True)  # L^{-1} q
-        p, _ = nnls(L.T, b, maxiter=50 * model.cand.size)
-        _store(out, i, model, p, X, f, stresses)
+        P[i], _ = nnls(L.T, b, maxiter=50 * model.cand.size)
+    U = None
+    if stresses:  # displacements of all loads at once: K u = -E p
+        if cond.X is not None:
+            U = -(cond.X @ P.T)
+        else:
+            B = np.zeros((f.size, w.size))
+            B[np.searchsorted(f, model.cand)] = -P.T
+            U = cond.fac.solve(B)
+    out = _collect(len(w), len(model.mesh.radii))
+    for i in range(w.size):
+        u_full = None
+        if U is not None:
+            u_full = np.zeros(model.n_dofs)
+            u_full[f] = U[:, i]
+        _store(out, i, model, P[i], None, None, stresses, u_full=u_full)
     return _response(w, out)
 
 
@@ -390,6 +447,8 @@ def _solve_active_set(model: Model, K: sp.csr_matrix, w: np.ndarray, stresses: b
     R = model.mesh.r_out
     y0 = model.basis.doflocs[1, model.cand]
     n = model.cand.size
+    if model.pattern is None:
+        model.pattern = _pattern(model)
 
     def trial(m: int, wi: float):
         active = np.arange(n) < m
@@ -397,8 +456,12 @@ def _solve_active_set(model: Model, K: sp.csr_matrix, w: np.ndarray, stresses: b
         unknown = np.setdiff1d(model.free, presc)
         u = np.zeros(model.n_dofs)
         u[presc] = model.gap0[active] - wi
-        Ku = K[unknown]
-        u[unknown] = splu(Ku[:, unknown].tocsc()).solve(-(Ku[:, presc] @ u[presc]))
+        rhs = -(K @ u)[unknown]  # -K_{unknown, presc} u_presc
+        try:
+            lu = _Held(model, presc).factor(K.data)
+        except NotPositiveDefinite:
+            lu = splu(K[unknown][:, unknown].tocsc())
+        u[unknown] = lu.solve(rhs)
         p = np.zeros(n)
         p[active] = -(K[presc] @ u)
         gap = (R - wi) - (y0 + u[model.cand])
@@ -690,7 +753,8 @@ def solve_nonlinear(model: Model, w: np.ndarray, stresses: bool = True,
         for _sweep in range(50):
             presc = model.cand[active]
             unknown = np.setdiff1d(model.free, presc)
-            sub = _Restriction(model.pattern, unknown, basis.N)
+            held = _Held(model, presc)
+            sub = None  # SuperLU's restriction, for a tangent Cholesky does not take
             target = model.gap0[active] - wi  # node on the flat y = r_out - w
             lu = None
             last = np.inf
@@ -710,7 +774,11 @@ def solve_nonlinear(model: Model, w: np.ndarray, stresses: bool = True,
                 # the factorization is reused while it still shrinks the residual
                 # tenfold per iteration (the tangent changes little within a load)
                 if lu is None or res_norm > 0.1 * last:
-                    lu = splu(sub.csc(K.data))
+                    try:
+                        lu = held.factor(K.data)
+                    except NotPositiveDefinite:
+                        sub = sub or _Restriction(model.pattern, unknown, basis.N)
+                        lu = _SuperLUOnUnknowns(splu(sub.csc(K.data)))
                 last = res_norm
                 du = lu.solve(rhs)
                 u[unknown] += du
@@ -737,6 +805,86 @@ def solve_nonlinear(model: Model, w: np.ndarray, stresses: bool = True,
         _store(out, i, model, np.maximum(p, 0.0), None, None, stresses, u_full=u.copy(),
                nonlinear=True)
     return _response(w, out)
+
+
+class _FreeCholesky:
+    """Ordering and symbolic Cholesky factorization of a model's free block, shared by
+    all its tangents and active sets (:class:`_Held`).
+
+    Parameters
+    ----------
+    model : Model
+    data : ndarray, shape (nnz,)
+        A tangent on the model's pattern (CSR data), for the ordering: minimum degree
+        on ``A + A^T`` as SuperLU computes it.
+    """
+
+    def __init__(self, model: Model, data: np.ndarray) -> None:
+        free = model.free
+        self.sub = _Restriction(model.pattern, free, model.n_dofs)
+        A = self.sub.csc(data)
+        lu = splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                  options={"SymmetricMode": True})
+        self.sym = Symbolic(A.indptr, A.indices, np.argsort(lu.perm_c))
+        # free-block row and column of each CSC entry, to hold DOFs
+        self.row = A.indices.astype(np.int64)
+        self.col = np.repeat(np.arange(free.size), np.diff(A.indptr))
+        self.diag = np.nonzero(self.row == self.col)[0]
+
+
+class _Held:
+    """Factorizations of a model's tangents with the DOFs ``presc`` held.
+
+    The held DOFs keep their place in the free block with their rows and columns
+    zeroed and a unit diagonal: the same sparsity for every active set, so one
+    symbolic factorization (:class:`_FreeCholesky`) serves all, and the solution on
+    the unknowns is that of ``K[unknown][:, unknown]`` (the held columns eliminate
+    nothing). Right-hand sides and solutions are on the unknowns, sorted.
+    """
+
+    def __init__(self, model: Model, presc: np.ndarray) -> None:
+        self.model = model
+        free = model.free
+        self.upos = np.nonzero(~np.isin(free, presc))[0]
+        self.hpos = np.searchsorted(free, presc)
+        self.n_free = free.size
+        self._kill = None
+
+    def factor(self, data: np.ndarray) -> _HeldFactor:
+        pat = self.model.pattern
+        if pat.cholesky is None:
+            pat.cholesky = _FreeCholesky(self.model, data)
+        fc = pat.cholesky
+        if self._kill is None:
+            h = np.zeros(self.n_free, dtype=bool)
+            h[self.hpos] = True
+            self._kill = np.nonzero(h[fc.row] | h[fc.col])[0]
+            self._unit = fc.diag[h[fc.row[fc.diag]]]
+        a = data[fc.sub._take]
+        a[self._kill] = 0.0
+        a[self._unit] = 1.0
+        return _HeldFactor(fc.sym.factor(a), self.upos, self.n_free)
+
+
+class _HeldFactor:
+    def __init__(self, fac, upos: np.ndarray, n_free: int) -> None:
+        self.fac, self.upos, self.n_free = fac, upos, n_free
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        b = np.zeros(self.n_free)
+        b[self.upos] = rhs
+        return self.fac.solve(b)[self.upos]
+
+
+class _SuperLUOnUnknowns:
+    """SuperLU of ``K[unknown][:, unknown]``, for a tangent that is not positive
+    definite."""
+
+    def __init__(self, lu) -> None:
+        self.lu = lu
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        return self.lu.solve(rhs)
 
 
 class _Restriction:
