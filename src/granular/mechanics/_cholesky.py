@@ -321,6 +321,37 @@ def _solve1(sn: np.ndarray, rp: np.ndarray, xp: np.ndarray, rows: np.ndarray,
             x[sn[J] + c] = acc / Lx[col + c]
 
 
+@nb.njit(cache=True)
+def _permute(indptr: np.ndarray, indices: np.ndarray, inv: np.ndarray):
+    """Pattern of ``P A P^T`` (``inv``: new index of each old one), rows sorted in each
+    column, and the position in A's data of each new entry."""
+    n = indptr.size - 1
+    Ap = np.zeros(n + 1, dtype=np.int64)
+    for j in range(n):
+        Ap[inv[j] + 1] = indptr[j + 1] - indptr[j]
+    for j in range(n):
+        Ap[j + 1] += Ap[j]
+    Ai = np.empty(indptr[n], dtype=np.int64)
+    take = np.empty(indptr[n], dtype=np.int64)
+    for j in range(n):
+        k = Ap[inv[j]]
+        for p in range(indptr[j], indptr[j + 1]):
+            Ai[k] = inv[indices[p]]
+            take[k] = p
+            k += 1
+    for j in range(n):  # insertion sort of each (short) column
+        for a in range(Ap[j] + 1, Ap[j + 1]):
+            r, t = Ai[a], take[a]
+            b = a - 1
+            while b >= Ap[j] and Ai[b] > r:
+                Ai[b + 1] = Ai[b]
+                take[b + 1] = take[b]
+                b -= 1
+            Ai[b + 1] = r
+            take[b + 1] = t
+    return Ap, Ai, take
+
+
 class Symbolic:
     """Ordering and symbolic factorization of one symmetric sparsity pattern.
 
@@ -360,12 +391,8 @@ class Symbolic:
         n = indptr.size - 1
         inv = np.empty(n, dtype=np.int64)
         inv[perm] = np.arange(n)
-        cols = np.repeat(np.arange(n), np.diff(indptr))
-        nc, nr = inv[cols], inv[np.asarray(indices, dtype=np.int64)]
-        take = np.lexsort((nr, nc))
-        Ap = np.zeros(n + 1, dtype=np.int64)
-        np.cumsum(np.bincount(nc, minlength=n), out=Ap[1:])
-        return Ap, nr[take], take
+        return _permute(np.asarray(indptr, dtype=np.int64),
+                        np.asarray(indices, dtype=np.int64), inv)
 
     def factor(self, data: np.ndarray) -> Factor:
         """Numeric factorization of the matrix with ``data`` on the pattern.

@@ -346,6 +346,26 @@ def _stiffness(model: Model) -> sp.csr_matrix:
     return asm(a, model.basis, lam=model.lam, mu=model.mu).tocsr()
 
 
+def _grad(model: Model, u: np.ndarray) -> np.ndarray:
+    """Displacement gradient at the quadrature points [1], shape (2, 2, nel, nq).
+
+    The sum of ``skfem``'s ``basis.interpolate(u).grad`` in its order (basis function
+    by basis function), without the products by the zero component of each vector
+    basis function: the same floating-point result, bit for bit (the Green-Lagrange
+    strain of :func:`_stresses` is formed from ``F^T F - I`` and keeps only ~1e-16/|H|
+    of relative precision, so a different rounding of H would show in it).
+    """
+    if model.pattern is None:
+        model.pattern = _pattern(model)
+    G = model.grads  # (nb, 2, 2, nel, nq)
+    comp = model.pattern.comp
+    ue = u[model.basis.element_dofs]  # (nb, nel)
+    g = np.zeros(G.shape[1:])
+    for i in range(G.shape[0]):
+        g[comp[i]] += ue[i][None, :, None] * G[i, comp[i]]
+    return g
+
+
 def _stresses(model: Model, u: np.ndarray, F: np.ndarray | None = None):
     """Largest von Mises stress overall and per layer [Pa] for displacement u.
 
@@ -353,7 +373,7 @@ def _stresses(model: Model, u: np.ndarray, F: np.ndarray | None = None):
     small strains here ``sigma ~ R S R^T`` and von Mises is invariant to R, so the
     second Piola-Kirchhoff stress S is used directly.
     """
-    g = model.basis.interpolate(u).grad  # (2, 2, nel, nq)
+    g = _grad(model, u)  # (2, 2, nel, nq)
     if F is None:
         e = 0.5 * (g + np.swapaxes(g, 0, 1))
     else:
@@ -536,20 +556,82 @@ def _pattern(model: Model) -> _Pattern:
     g = np.ascontiguousarray(np.stack([G[i, comp[i]] for i in range(nb_)]).transpose(2, 3, 0, 1))
     dofs = np.asarray(b.element_dofs, dtype=np.int64)  # (nb, nel)
     n = int(b.N)
-    rows = np.broadcast_to(dofs[:, None, :], (nb_, nb_, dofs.shape[1])).ravel()
-    cols = np.broadcast_to(dofs[None, :, :], (nb_, nb_, dofs.shape[1])).ravel()
-    keys = rows * n + cols
-    uniq, scatter = np.unique(keys, return_inverse=True)
-    r_u, c_u = uniq // n, uniq % n
+    indptr, indices, rows, scatter, transpose = _csr_pattern(np.ascontiguousarray(dofs), n)
+    return _Pattern(indptr=indptr, indices=indices, rows=rows, scatter=scatter,
+                    transpose=transpose, comp=comp, g=g, dx=np.ascontiguousarray(b.dx))
+
+
+@nb.njit(cache=True)
+def _csr_pattern(dofs: np.ndarray, n: int):
+    """CSR structure of the matrix coupling every pair of DOFs of an element
+    (columns sorted), the position of each element entry in it and the transposition
+    map (see :class:`_Pattern`).
+
+    Parameters
+    ----------
+    dofs : ndarray of int64, shape (nb, nel)
+        Element DOFs.
+    n : int
+        Number of DOFs.
+    """
+    nbf, nel = dofs.shape
+    # elements of each DOF
+    cnt = np.zeros(n + 1, dtype=np.int64)
+    for e in range(nel):
+        for i in range(nbf):
+            cnt[dofs[i, e] + 1] += 1
+    for k in range(n):
+        cnt[k + 1] += cnt[k]
+    els = np.empty(cnt[n], dtype=np.int64)
+    fill = cnt[:-1].copy()
+    for e in range(nel):
+        for i in range(nbf):
+            d = dofs[i, e]
+            els[fill[d]] = e
+            fill[d] += 1
+    # each row's columns: the DOFs of its elements, once, sorted
+    mark = np.full(n, -1, dtype=np.int64)
     indptr = np.zeros(n + 1, dtype=np.int64)
-    np.cumsum(np.bincount(r_u, minlength=n), out=indptr[1:])
-    transpose = np.searchsorted(uniq, c_u * n + r_u)
-    if not np.array_equal(uniq[transpose], c_u * n + r_u):
-        raise RuntimeError("element coupling is not symmetric")
-    return _Pattern(indptr=indptr, indices=c_u.astype(np.int64), rows=r_u.astype(np.int64),
-                    scatter=scatter.reshape(nb_, nb_, dofs.shape[1]).astype(np.int64),
-                    transpose=transpose.astype(np.int64), comp=comp, g=g,
-                    dx=np.ascontiguousarray(b.dx))
+    for r in range(n):
+        c = 0
+        for k in range(cnt[r], cnt[r + 1]):
+            e = els[k]
+            for j in range(nbf):
+                d = dofs[j, e]
+                if mark[d] != r:
+                    mark[d] = r
+                    c += 1
+        indptr[r + 1] = indptr[r] + c
+    indices = np.empty(indptr[n], dtype=np.int64)
+    mark[:] = -1
+    for r in range(n):
+        a = indptr[r]
+        for k in range(cnt[r], cnt[r + 1]):
+            e = els[k]
+            for j in range(nbf):
+                d = dofs[j, e]
+                if mark[d] != r:
+                    mark[d] = r
+                    indices[a] = d
+                    a += 1
+        indices[indptr[r]:indptr[r + 1]] = np.sort(indices[indptr[r]:indptr[r + 1]])
+    rows = np.empty(indptr[n], dtype=np.int64)
+    for r in range(n):
+        rows[indptr[r]:indptr[r + 1]] = r
+    scatter = np.empty((nbf, nbf, nel), dtype=np.int64)
+    for e in range(nel):
+        for i in range(nbf):
+            r = dofs[i, e]
+            seg = indices[indptr[r]:indptr[r + 1]]
+            for j in range(nbf):
+                scatter[i, j, e] = indptr[r] + np.searchsorted(seg, dofs[j, e])
+    transpose = np.empty(indptr[n], dtype=np.int64)
+    for r in range(n):
+        for k in range(indptr[r], indptr[r + 1]):
+            c = indices[k]
+            seg = indices[indptr[c]:indptr[c + 1]]
+            transpose[k] = indptr[c] + np.searchsorted(seg, r)
+    return indptr, indices, rows, scatter, transpose
 
 
 @nb.njit(cache=True)
