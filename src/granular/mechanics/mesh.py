@@ -164,6 +164,117 @@ def _orient(p: np.ndarray, t: np.ndarray) -> np.ndarray:
     return t
 
 
+def _edges(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Edges of a triangulation as scikit-fem numbers them (``Mesh.facets``,
+    ``Mesh.t2f``): each element's edges (0, 1), (1, 2), (0, 2), vertex pairs sorted,
+    unique pairs in lexicographic order. One integer key per pair instead of
+    skfem's ``np.unique(..., axis=1)``, the slow part of a refinement round.
+
+    Parameters
+    ----------
+    t : ndarray of int, shape (3, n_elements)
+
+    Returns
+    -------
+    facets : ndarray of int32, shape (2, n_edges)
+    t2f : ndarray of int64, shape (3, n_elements)
+    """
+    pairs = np.sort(np.hstack((t[[0, 1]], t[[1, 2]], t[[0, 2]])), axis=0).astype(np.int64)
+    n = int(pairs.max()) + 1
+    keys, t2f = np.unique(pairs[0] * n + pairs[1], return_inverse=True)
+    return (np.vstack((keys // n, keys % n)).astype(np.int32),
+            t2f.reshape(3, t.shape[1]).astype(np.int64))
+
+
+def _refine(p: np.ndarray, t: np.ndarray, marked: np.ndarray
+            ) -> tuple[np.ndarray, np.ndarray]:
+    """``skfem.MeshTri(p, t).refined(marked)`` (red-green-blue refinement of the
+    marked elements and of what keeps the mesh conforming), the same arrays bit for
+    bit (tested against :func:`_refine_reference`), with :func:`_edges` for the edge
+    numbering.
+
+    Parameters
+    ----------
+    p : ndarray, shape (2, n_nodes)
+    t : ndarray of int, shape (3, n_elements)
+    marked : ndarray of int
+        Elements to split.
+
+    Returns
+    -------
+    p, t : ndarray
+        Refined nodes (the old ones first) and triangles (vertices sorted per element,
+        int32), as skfem's refined mesh holds them.
+    """
+    p = np.asarray(p, dtype=np.float64)
+    t = np.sort(t, axis=0).astype(np.int32)
+    # longest edge as (0, 2)
+    l01 = np.sqrt(np.sum((p[:, t[0]] - p[:, t[1]]) ** 2, axis=0))
+    l12 = np.sqrt(np.sum((p[:, t[1]] - p[:, t[2]]) ** 2, axis=0))
+    l02 = np.sqrt(np.sum((p[:, t[0]] - p[:, t[2]]) ** 2, axis=0))
+    ix01 = (l01 > l02) * (l01 > l12)
+    ix12 = (l12 > l01) * (l12 > l02)
+    t = t.copy()
+    tmp = t[2, ix01]
+    t[2, ix01] = t[1, ix01]
+    t[1, ix01] = tmp
+    tmp = t[0, ix12]
+    t[0, ix12] = t[1, ix12]
+    t[1, ix12] = tmp
+    facets_of, t2f = _edges(t)
+    # edges to split: those of the marked elements, then the longest edge of every
+    # element with a split edge, until no more are added
+    split = np.zeros(facets_of.shape[1], dtype=np.int32)
+    split[t2f[:, marked].flatten("F")] = 1
+    prev = -1e10
+    while np.count_nonzero(split) - prev > 0:
+        prev = np.count_nonzero(split)
+        t2s = split[t2f]
+        t2s[2, t2s[0] + t2s[1] > 0] = 1
+        split[t2f[t2s == 1]] = 1
+    ix = -np.ones(facets_of.shape[1], dtype=np.int32)
+    ix[split == 1] = np.arange(np.count_nonzero(split)) + p.shape[1]
+    ix = ix[t2f]
+    red = (ix[0] >= 0) * (ix[1] >= 0) * (ix[2] >= 0)
+    blue1 = (ix[0] == -1) * (ix[1] >= 0) * (ix[2] >= 0)
+    blue2 = (ix[0] >= 0) * (ix[1] == -1) * (ix[2] >= 0)
+    green = (ix[0] == -1) * (ix[1] == -1) * (ix[2] >= 0)
+    rest = (ix[0] == -1) * (ix[1] == -1) * (ix[2] == -1)
+    t_red = np.hstack((
+        np.vstack((t[0, red], ix[0, red], ix[2, red])),
+        np.vstack((t[1, red], ix[0, red], ix[1, red])),
+        np.vstack((t[2, red], ix[1, red], ix[2, red])),
+        np.vstack((ix[1, red], ix[2, red], ix[0, red])),
+    ))
+    t_blue1 = np.hstack((
+        np.vstack((t[1, blue1], t[0, blue1], ix[2, blue1])),
+        np.vstack((t[1, blue1], ix[1, blue1], ix[2, blue1])),
+        np.vstack((t[2, blue1], ix[2, blue1], ix[1, blue1])),
+    ))
+    t_blue2 = np.hstack((
+        np.vstack((t[0, blue2], ix[0, blue2], ix[2, blue2])),
+        np.vstack((ix[2, blue2], ix[0, blue2], t[1, blue2])),
+        np.vstack((t[2, blue2], ix[2, blue2], t[1, blue2])),
+    ))
+    t_green = np.hstack((
+        np.vstack((t[1, green], ix[2, green], t[0, green])),
+        np.vstack((t[2, green], ix[2, green], t[1, green])),
+    ))
+    new = .5 * (p[:, facets_of[0, split == 1]] + p[:, facets_of[1, split == 1]])
+    p2 = np.ascontiguousarray(np.hstack((p, new)))
+    t2 = np.hstack((t[:, rest], t_red, t_blue1, t_blue2, t_green))
+    return p2, np.ascontiguousarray(np.sort(t2, axis=0).astype(np.int32))
+
+
+def _refine_reference(p: np.ndarray, t: np.ndarray, marked: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_refine` by scikit-fem itself (kept to test it against)."""
+    from skfem import MeshTri
+
+    m = MeshTri(p, t).refined(marked)
+    return m.p.copy(), m.t.copy()
+
+
 def quarter_mesh(radii: tuple[float, ...], r_void: float = 0.0, h_min: float = 1e-6,
                  grading: float = 0.15, n_through: int = 3, h_max: float | None = None,
                  max_rounds: int = 60, rho_fine: float | None = None) -> QuarterMesh:
@@ -203,8 +314,6 @@ def quarter_mesh(radii: tuple[float, ...], r_void: float = 0.0, h_min: float = 1
     p, t = _coarse(radii, r_void, n_through, h_max)
     t = _orient(p, t)
     arcs = np.array([r for r in (r_void, *radii) if r > 0.0])
-    from skfem import MeshTri
-
     C = np.array([0.0, R])
     for _ in range(max_rounds):
         cen = p[:, t].mean(axis=1)
@@ -218,8 +327,8 @@ def quarter_mesh(radii: tuple[float, ...], r_void: float = 0.0, h_min: float = 1
         if marked.size == 0:
             break
         # edges lying on an arc, to put their new midpoints back on it
-        m = MeshTri(p, t)
-        f = m.facets
+        t = np.sort(t, axis=0).astype(np.int32)  # as skfem's MeshTri stores it
+        f = _edges(t)[0]
         rn = np.hypot(p[0], p[1])
         on = np.abs(rn[:, None] - arcs[None, :]) < 1e-9 * R
         both = on[f[0]] & on[f[1]]
@@ -227,8 +336,7 @@ def quarter_mesh(radii: tuple[float, ...], r_void: float = 0.0, h_min: float = 1
         arc_of = arcs[np.argmax(both[fa], axis=1)]
         mids = 0.5 * (p[:, f[0, fa]] + p[:, f[1, fa]])
         n_old = p.shape[1]
-        m2 = m.refined(marked)
-        p, t = m2.p.copy(), m2.t.copy()
+        p, t = _refine(p, t, marked)
         if p.shape[1] > n_old and fa.size:
             tree = cKDTree(p[:, n_old:].T)
             d, j = tree.query(mids.T, distance_upper_bound=1e-12 * R + 1e-15)
