@@ -18,6 +18,14 @@ Two solvers:
   conditions, and active-set updates until no node penetrates and no active node
   pulls.
 
+Linear algebra: the tangents are assembled by a compiled kernel into a sparsity pattern
+fixed per model, and factored by a supernodal Cholesky (:mod:`._cholesky`) whose
+ordering and symbolic factorization are computed once per model; held contact DOFs
+keep their place (zeroed rows and columns, unit diagonal), so every active set shares
+that analysis. The small-strain compliance ``C`` comes from the Schur complement of a
+factorization with the candidates eliminated last. SuperLU serves where a pivot is not
+positive.
+
 Forces are per unit length of the cylinder, for the *whole* cylinder (twice the
 quarter's). Stresses: plane strain, ``sigma_zz = lambda (eps_xx + eps_yy)``.
 """
@@ -415,12 +423,13 @@ def solve_linear(model: Model, w: np.ndarray, stresses: bool = True,
                  method: str = "auto") -> Response:
     """Small-strain compression at flat displacements ``w`` [m] (see module doc).
 
-    With many candidates and few loads the condensation (one triangular solve per
-    candidate, about a fifth of a factorization each) costs more than an active-set
-    search on the full system (about six factorizations per load): that one is used
-    when ``30 * loads < candidates``. Both solve the same complementarity problem
-    (forces agree to round-off, tested). ``method``: ``auto``, ``condensed`` or
-    ``active_set``.
+    ``auto`` searches the active set on the full system (about six factorizations per
+    load) when ``30 * loads < candidates`` and condenses otherwise (one factorization,
+    kept on the model for its next call). The rule dates from a condensation by one
+    solve per candidate; it is kept because the two methods round differently and a
+    calibration's numbers follow the method. Both solve the same complementarity
+    problem (forces agree to round-off, tested). ``method``: ``auto``, ``condensed``
+    or ``active_set``.
     """
     if method not in ("auto", "condensed", "active_set"):
         raise ValueError(f"method must be auto, condensed or active_set, got {method!r}")
