@@ -47,7 +47,7 @@ KINDS = {"tube": "tubes", "core_shell": "composites", "sandwich": "composites"}
 RUNNER = """
 import json, sys, time
 t0 = time.perf_counter()
-from granular.core.materials import load_materials
+from granular.base.materials import load_materials
 import granular.studies.contact_laws as CL
 cfg, func, out, materials = json.loads(sys.argv[1])
 t1 = time.perf_counter()

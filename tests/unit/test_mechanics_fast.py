@@ -23,7 +23,7 @@ from scipy.linalg import cholesky, solve_triangular
 from scipy.optimize import nnls
 from scipy.sparse.linalg import splu
 
-from granular.core.materials import Material
+from granular.base.materials import Material
 from granular.mechanics import _cholesky, fem
 from granular.mechanics import cylinders as cyl
 from granular.mechanics import mesh as M
