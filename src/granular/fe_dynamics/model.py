@@ -163,6 +163,7 @@ class Chain:
     bodies: tuple[Body, ...]
     options: Options
     flat: Flat | None
+    right_flat: Flat | None
     X: np.ndarray
     mass: np.ndarray
     minv: np.ndarray
@@ -216,7 +217,8 @@ class Chain:
 
     @classmethod
     def build(cls, bodies: list[Body] | tuple[Body, ...], options: Options | None = None,
-              gaps: list[float] | None = None, flat: Flat | None = None) -> Chain:
+              gaps: list[float] | None = None, flat: Flat | None = None,
+              right_flat: Flat | None = None) -> Chain:
         """Assemble bodies left to right.
 
         Parameters
@@ -227,6 +229,10 @@ class Chain:
             Initial gap [m] between body i and i+1 (length N - 1), default 0 (touching).
         flat : Flat, optional
             A rigid flat striking body 0 from the left.
+        right_flat : Flat, optional
+            Makes the right wall (``options.wall`` must be on) a moving rigid flat of
+            that mass and velocity (e.g. ``-V``: a cylinder squeezed between two flats,
+            the set-up of the static calibration).
         """
         o = options or Options()
         o.check()
@@ -323,8 +329,18 @@ class Chain:
             wsurf.append(nsurf_b * (len(bodies) - 1))
             wsign.append(1)
             wpos.append(cents[-1] + float(last.X[:, 0].max()))
-            wvel.append(0.0)
-            wminv.append(0.0)
+            if right_flat is None:
+                wvel.append(0.0)
+                wminv.append(0.0)
+            else:
+                _in("right_flat.mass", right_flat.mass, 0.0, math.inf, "kg")
+                if not math.isfinite(right_flat.velocity):
+                    raise SceneError("right_flat.velocity", "must be finite (m/s)")
+                wvel.append(right_flat.velocity)
+                wminv.append(1.0 / right_flat.mass)
+        elif right_flat is not None:
+            raise SceneError("right_flat", "needs options.wall = True (it replaces the "
+                                           "fixed right wall)")
         if flat is not None:
             _in("flat.mass", flat.mass, 0.0, math.inf, "kg")
             if not math.isfinite(flat.velocity):
@@ -344,7 +360,7 @@ class Chain:
         k = o.penalty_factor * es / h_c
         c_d = float(cd.max())
         v_max = max([abs(b.velocity) for b in bodies]
-                    + ([abs(flat.velocity)] if flat is not None else []) + [1e-6])
+                    + [abs(f.velocity) for f in (flat, right_flat) if f is not None] + [1e-6])
         g0 = (o.smoothing if o.smoothing is not None
               else o.smoothing_periods * v_max * h_c / c_d)
         # penalty frequency bound: every surface node's tributary area times k over its
@@ -356,13 +372,15 @@ class Chain:
             np.add.at(trib, nodes[:-1], wseg @ (1 - gxi))
             np.add.at(trib, nodes[1:], wseg @ gxi)
         w_pen2 = 4.0 * k * float(np.max(trib / mass))
-        if flat is not None:
-            w_pen2 = max(w_pen2, 4.0 * k * float(trib[offs[0] + bodies[0].mesh.left].sum())
-                         / flat.mass)
+        for fl, nodes in ((flat, offs[0] + bodies[0].mesh.left),
+                          (right_flat, offs[-1] + bodies[-1].mesh.right)):
+            if fl is not None:
+                w_pen2 = max(w_pen2, 4.0 * k * float(trib[nodes].sum()) / fl.mass)
         elem_len = np.sqrt(2.0 * np.abs(_areas(X, conn)))
         transit = float((elem_len / cd).min())
-        return cls(bodies=bodies, options=o, flat=flat, X=X, mass=mass, minv=minv, v0=v0,
-                   conn=conn, ed=ed, lam=lam, mu=mu, rho=rho, cd=cd, Le=Le, sptr=sptr,
+        return cls(bodies=bodies, options=o, flat=flat, right_flat=right_flat, X=X,
+                   mass=mass, minv=minv, v0=v0, conn=conn, ed=ed, lam=lam, mu=mu, rho=rho,
+                   cd=cd, Le=Le, sptr=sptr,
                    snode=snode, sw=sw, gxi=gxi, ipairs=ipairs,
                    wsurf=np.array(wsurf, dtype=np.int64), wsign=np.array(wsign, np.int64),
                    wpos0=np.array(wpos, dtype=float), wvel0=np.array(wvel, dtype=float),
@@ -423,8 +441,8 @@ class Result:
         [s]
     u, v : ndarray, shape (n_nodes, 2)
         Final displacements [m] and velocities [m/s].
-    flat_position, flat_velocity : float
-        The striking flat's final state (nan without one).
+    wall_position, wall_velocity : ndarray, shape (n_walls,)
+        Final positions [m] and velocities [m/s] of the walls (a fixed wall stays).
     info : dict
     """
 
@@ -443,14 +461,36 @@ class Result:
     wall_time: float
     u: np.ndarray
     v: np.ndarray
-    flat_position: float
-    flat_velocity: float
+    wall_position: np.ndarray
+    wall_velocity: np.ndarray
     info: dict
 
     @property
     def ns_per_element_step(self) -> float:
         """Wall time per step per element [ns]."""
         return 1e9 * self.wall_time / max(self.steps * self.info["elements"], 1)
+
+
+def _separated(chain: Chain, v: np.ndarray, wvel: np.ndarray, iforce: np.ndarray,
+               wforce: np.ndarray, peak_if: np.ndarray, peak_wf: np.ndarray) -> bool:
+    """Every contact has closed and opened again, and every pair of neighbours (and
+    every body and its walls) moves apart: the centre-of-mass velocities along the
+    axis are ordered so that no gap closes any more."""
+    if not (np.all(peak_if > 0) and np.all(peak_wf > 0) and np.all(iforce == 0.0)
+            and np.all(wforce == 0.0)):
+        return False
+    nb = len(chain.bodies)
+    bounds = list(chain.node_offset) + [chain.n_nodes]
+    vb = np.array([float(np.sum(chain.mass[bounds[i]:bounds[i + 1]]
+                                * v[bounds[i]:bounds[i + 1], 0])
+                         / np.sum(chain.mass[bounds[i]:bounds[i + 1]])) for i in range(nb)])
+    if np.any(np.diff(vb) < 0):
+        return False
+    for i in range(chain.wsurf.size):
+        body = 0 if chain.wsign[i] < 0 else nb - 1
+        if chain.wsign[i] * (vb[body] - wvel[i]) > 0:
+            return False
+    return True
 
 
 def run(chain: Chain, t_end: float, n_records: int = 2000, dt: float | None = None,
@@ -472,7 +512,8 @@ def run(chain: Chain, t_end: float, n_records: int = 2000, dt: float | None = No
     probes : array of int, optional
         Global node indices whose axial velocity is recorded.
     stop_when_separated : bool
-        End the run once every contact force has risen and fallen back to zero.
+        End the run (checked every ``chunk`` steps) once every contact has closed and
+        opened and the bodies move apart (:func:`_separated`).
     v_init : ndarray, shape (n_nodes, 2), optional
         Initial velocity field [m/s] instead of the bodies' rigid velocities.
     check : bool
@@ -574,11 +615,9 @@ def run(chain: Chain, t_end: float, n_records: int = 2000, dt: float | None = No
         if check and flags[1]:
             raise RunRefused(f"a contact surface is no longer a graph a(s) at t <= {t:.4g} "
                              "s (folded or rotated beyond the axial-gap contact's reach)")
-        if stop_when_separated and ni + nw > 0:
-            cur = np.concatenate([iforce, np.abs(wforce)])
-            pk = np.concatenate([peak_if, peak_wf])
-            if np.all(pk > 0) and np.all(cur == 0.0):
-                break
+        if stop_when_separated and ni + nw > 0 and _separated(chain, v, wvel, iforce,
+                                                              wforce, peak_if, peak_wf):
+            break
     wall = _time.perf_counter() - t0
     en = rec_en[:nrec]
     err = float(np.max(np.abs(en[:, 4] - e0)) / e0)
@@ -590,6 +629,5 @@ def run(chain: Chain, t_end: float, n_records: int = 2000, dt: float | None = No
                   probe_velocity=rec_pr[:nrec].copy(), peak_interface=peak_if,
                   t_peak_interface=tpeak_if, peak_wall=peak_wf, t_peak_wall=tpeak_wf,
                   dt=float(dt), steps=int(done), energy_error=err, wall_time=wall, u=u, v=v,
-                  flat_position=float(wpos[-1]) if chain.flat is not None else math.nan,
-                  flat_velocity=float(wvel[-1]) if chain.flat is not None else math.nan,
+                  wall_position=wpos, wall_velocity=wvel,
                   info=dict(chain.info))
