@@ -25,8 +25,12 @@ the axis, linear between its nodes), and ``phi`` the energy of the pressure law
 ``k`` [Pa/m] the penalty stiffness, ``g0`` [m] the smoothing depth. The nodal forces
 are the exact gradient of that energy (also with respect to the lateral positions,
 through the other surface's slope), so the contact is conservative and the energy
-balance closes on it. Between two bodies each surface is in turn the "slave" whose
-Gauss points are tested against the other, with half the stiffness each (no bias).
+balance closes on it. ``k`` and ``g0`` are those of one surface's penalty layer, which
+is what a body pressing on a rigid wall feels; between two bodies the two layers act in
+series (``k/2`` on the total overlap, smoothing depth ``2 g0``), and each surface is in
+turn the "slave" whose Gauss points are tested against the other, with half of that
+each (no master-slave bias). Two identical bodies meeting at ``+-V/2`` are then exactly
+one body on a rigid wall at ``V/2`` (tested).
 
 Why this does not chatter where a node-to-node penalty does: a node-to-node penalty
 switches a node's full stiffness on at first touch, and a contact node hit at the
@@ -303,7 +307,10 @@ def compute_forces(X, u, v, conn, dN, Nq, rq, wq, lam, mu, rho, cd, Le, axisym, 
     se, pv = internal_forces(u, v, conn, dN, Nq, rq, wq, lam, mu, rho, cd, Le, axisym,
                              linear, bulk, b1, b2, fint)
     ce = 0.0
-    half = 0.5 * k
+    # the two surfaces' penalty layers in series (k/2 on the total overlap, smoothing
+    # depth 2 g0), shared by the two passes (half each): k/4 per pass
+    kq = 0.25 * k
+    g2 = 2.0 * g0
     for i in range(ipairs.shape[0]):
         sl = ipairs[i, 0]
         sr = ipairs[i, 1]
@@ -311,8 +318,8 @@ def compute_forces(X, u, v, conn, dN, Nq, rq, wq, lam, mu, rho, cd, Le, axisym, 
         right = snode[sptr[sr]:sptr[sr + 1]]
         wl = sw[sptr[sl]:sptr[sl + 1]]
         wr = sw[sptr[sr]:sptr[sr + 1]]
-        fa, ea = _pass(X, u, left, wl, right, 1, gxi, half, g0, fc, flags)
-        fb, eb = _pass(X, u, right, wr, left, -1, gxi, half, g0, fc, flags)
+        fa, ea = _pass(X, u, left, wl, right, 1, gxi, kq, g2, fc, flags)
+        fb, eb = _pass(X, u, right, wr, left, -1, gxi, kq, g2, fc, flags)
         iforce[i] = fa + fb
         ce += ea + eb
     for i in range(wsurf.shape[0]):
