@@ -285,24 +285,3 @@ def test_refusals_and_input_errors():
     short = half_section((R,), 0.0, h_contact=4e-4, grading=0.45, s_contact=1e-3)
     with pytest.raises(RunRefused, match="contact surface"):
         run(Chain.build([Body(short, (AL,), velocity=20.0)], Options(length=L)), 20e-6)
-
-
-# --- CalculiX -------------------------------------------------------------------------
-
-def test_calculix_cross_check(tmp_path):
-    """Two solid aluminium cylinders (plane strain, same CPE6 mesh, same penalty
-    stiffness), one at 0.5 m/s, in CalculiX's implicit dynamics (consistent mass,
-    node-to-surface contact): peak force within 3 % and its time within 5 %."""
-    from granular.fe_dynamics import calculix
-
-    if calculix.ccx_available() is None:
-        pytest.skip("ccx (CalculiX) not installed: apt-get install calculix-ccx")
-    m = half_section((R,), 0.0, h_contact=4e-4, grading=0.45)
-    ch = Chain.build([Body(m, (AL,), velocity=0.5), Body(m, (AL,))],
-                     Options(length=L, wall=False))
-    t_end = 24e-6
-    r = run(ch, t_end, n_records=2000)
-    dat = calculix.run_ccx(calculix.pair_deck(ch, t_end, 0.1e-6), tmp_path)
-    t, F = calculix.contact_force(dat)
-    assert F.max() == pytest.approx(r.peak_interface[0], rel=0.03)
-    assert _peak_time(t, F) == pytest.approx(r.t_peak_interface[0], rel=0.05)

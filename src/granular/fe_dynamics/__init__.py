@@ -16,8 +16,9 @@ unilateral contact between neighbours and with rigid walls.
 * :mod:`.calculix` -- the same scenes as CalculiX decks (independent cross-check).
 """
 
+from . import calculix
 from .meshes import BodyMesh, half_section, strip
 from .model import Body, Chain, Flat, Options, Result, run, stable_step
 
-__all__ = ["BodyMesh", "half_section", "strip", "Body", "Chain", "Flat", "Options",
-           "Result", "run", "stable_step"]
+__all__ = ["BodyMesh", "calculix", "half_section", "strip", "Body", "Chain", "Flat",
+           "Options", "Result", "run", "stable_step"]

@@ -35,7 +35,7 @@ from ._deps import Material, SceneError
 from .meshes import half_section
 from .model import Body, Chain, Options, run
 
-__all__ = ["HCRun", "hc_chain", "AL6061"]
+__all__ = ["HCRun", "hc_chain", "hc_dataset", "AL6061"]
 
 #: Zhang sec. 4.1.1.1 (E, nu) and 4.1.3.1 (rho)
 AL6061 = Material("al6061_ch4", 68.9e9, 2700.0, 0.33, "Zhang sec. 4.1.1.1, 4.1.3.1")
@@ -231,3 +231,54 @@ def _point_masses(n, velocity, r_over_t, mass_ratio, material, a, length, dur, d
         F[k, :n] = Fl
         F[k, n] = Fw
     return t, F, {"tube_mass": m, "impactor_mass": mass[0], "calibration_points": w.size}
+
+
+def hc_dataset(res: HCRun):
+    """The run as an xarray Dataset (CF-style ``units`` and ``long_name`` on every
+    variable and coordinate; the settings, mesh, step and energy error as attributes).
+
+    Dimensions: ``time`` (records), ``particle`` (1..N), ``contact`` (0..N: contact k
+    joins body k and k + 1, body 0 the impactor, body N + 1 the wall).
+    """
+    import xarray as xr
+
+    n = res.f_max.size
+    coords = {
+        "time": ("time", res.t, {"units": "s", "long_name": "time since impact"}),
+        "particle": ("particle", np.arange(1, n + 1),
+                     {"units": "1", "long_name": "particle number from the impactor"}),
+        "contact": ("contact", np.arange(n + 1),
+                    {"units": "1", "long_name": "contact k between body k and k + 1 "
+                                                "(0 the impactor, N + 1 the wall)"}),
+    }
+    fc = res.info["lowpass"]
+
+    def var(dims, data, units, long_name):
+        return (dims, np.asarray(data), {"units": units, "long_name": long_name})
+
+    data = {
+        "particle_force": var(("time", "particle"), res.particle_force, "N",
+                              "particle force (F_left + F_right) / 2, raw"),
+        "particle_force_lp": var(("time", "particle"), res.particle_force_lp, "N",
+                                 f"particle force low-passed at {fc:g} Hz"),
+        "contact_force": var(("time", "contact"), res.contact_force, "N",
+                             "contact force, raw"),
+        "contact_peak": var(("contact",), res.contact_peak, "N",
+                            "contact force peak tracked at every step (NaN: point "
+                            "masses)"),
+        "f_max": var(("particle",), res.f_max, "N", "largest raw particle force"),
+        "f_max_lp": var(("particle",), res.f_max_lp, "N",
+                        f"largest particle force low-passed at {fc:g} Hz"),
+        "mu": var(("particle",), res.mu, "1", "force mitigation ratio F_i,max / F_1,max, "
+                                               "raw"),
+        "mu_lp": var(("particle",), res.mu_lp, "1",
+                     f"force mitigation ratio, low-passed at {fc:g} Hz"),
+        "t_max_lp": var(("particle",), res.t_max_lp, "s",
+                        "time of the low-passed particle force maximum"),
+    }
+    attrs = {"title": "Chapter 4.1 hollow-cylinder chain, plane-strain FE "
+                      "(granular.fe_dynamics)",
+             "wall_time_s": float(res.wall_time)}
+    for k, v in res.info.items():
+        attrs[k] = "none" if v is None else (int(v) if isinstance(v, bool) else v)
+    return xr.Dataset(data, coords=coords, attrs=attrs)

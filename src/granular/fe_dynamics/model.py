@@ -92,7 +92,12 @@ class Options:
         Smoothing depth ``g0`` [m]; default ``smoothing_periods * v_max * h_c / c_d``
         (see :mod:`.kernels`).
     smoothing_periods : float
-        Local transit times over which a node entering contact is brought to rest, > 0.
+        Local transit times ``h_c / c_d`` over which a node entering contact at the
+        impact speed is brought to rest, > 0. Larger values smooth the onset more but
+        add about ``g0`` to the approach, which matters where the contact mesh is
+        coarser than the contact half-width (two solid cylinders at 0.5 m/s on 140 um
+        segments, contact half-width 50 um: peak 604 N with 20 periods, 608 N with 3,
+        617 N with 3 and ``penalty_factor`` 10; 641 N on 36 um segments).
     n_gauss : int
         Gauss points per contact segment, 1 to 8.
     safety : float
@@ -114,7 +119,7 @@ class Options:
     large_deformation: bool = True
     penalty_factor: float = 2.0
     smoothing: float | None = None
-    smoothing_periods: float = 20.0
+    smoothing_periods: float = 3.0
     n_gauss: int = 4
     safety: float = 0.8
     energy_tolerance: float = 1e-4
