@@ -132,7 +132,8 @@ def test_identical_pair_equals_body_on_a_rigid_wall():
 def test_sphere_pair_against_hertz():
     """Two aluminium spheres (axisymmetric, R = 9.525 mm), one at 1 m/s: peak force
     within 1 % and contact time within 2 % of Hertz's impact (contact radius 306 um,
-    resolved by 36 um segments). Measured: -0.06 % and +0.3 %."""
+    resolved by 36 um segments). Measured: -0.3 % and +0.8 %
+    (benchmarks/fe_convergence.md: -0.1 % and +0.2 % on 18 um segments)."""
     m = half_section((R,), 0.0, h_contact=1e-4, grading=0.4)
     ch = Chain.build([Body(m, (AL,), velocity=1.0), Body(m, (AL,))],
                      Options(kinematics="axisymmetric", wall=False))
@@ -285,3 +286,31 @@ def test_refusals_and_input_errors():
     short = half_section((R,), 0.0, h_contact=4e-4, grading=0.45, s_contact=1e-3)
     with pytest.raises(RunRefused, match="contact surface"):
         run(Chain.build([Body(short, (AL,), velocity=20.0)], Options(length=L)), 20e-6)
+
+
+def test_external_striker_with_a_1d_law():
+    """An external rigid striker (mass m, 1 m/s) on a free solid cylinder through a
+    soft linear law (k_s = 2e6 N/m, 1 % of the cylinder's own stiffness) spread over a
+    1 mm patch: the two-mass oscillator's peak force V sqrt(k_s m/2) and its time
+    (pi/2) sqrt(m/(2 k_s)) within 1.5 %, the axial momentum conserved to 1e-9 and the
+    energy balance (the law's energy is in CE) within 1e-6."""
+    from granular.fe_dynamics import Striker
+
+    m = half_section((R,), 0.0, h_contact=4e-4, grading=0.45)
+    mc = Chain.build([Body(m, (AL,))], Options(length=L, wall=False)).body_mass(0)
+    ks, V = 2e6, 1.0
+    st = Striker(mass=mc, velocity=V, approach=(0.0, 1e-3), force=(0.0, ks * 1e-3),
+                 patch=1e-3)
+    ch = Chain.build([Body(m, (AL,))], Options(length=L, wall=False), striker=st)
+    mu_ = mc / 2
+    t_pk = 0.5 * math.pi * math.sqrt(mu_ / ks)
+    r = run(ch, 1.3 * t_pk, n_records=2000)
+    assert r.peak_wall[0] == pytest.approx(V * math.sqrt(ks * mu_), rel=0.015)
+    assert r.t_peak_wall[0] == pytest.approx(t_pk, rel=0.015)
+    p = mc * V
+    p_end = float(np.sum(ch.mass * r.v[:, 0])) + mc * r.wall_velocity[0]
+    assert p_end == pytest.approx(p, rel=1e-9)
+    assert r.energy_error < 1e-6
+    with pytest.raises(SceneError, match="striker.patch"):
+        Chain.build([Body(m, (AL,))], Options(length=L, wall=False),
+                    striker=Striker(mc, V, (0.0, 1e-3), (0.0, 1.0), patch=1e-9))

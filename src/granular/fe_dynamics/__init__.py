@@ -18,7 +18,7 @@ unilateral contact between neighbours and with rigid walls.
 
 from . import calculix
 from .meshes import BodyMesh, half_section, strip
-from .model import Body, Chain, Flat, Options, Result, run, stable_step
+from .model import Body, Chain, Flat, Options, Result, Striker, run, stable_step
 
 __all__ = ["BodyMesh", "calculix", "half_section", "strip", "Body", "Chain", "Flat",
-           "Options", "Result", "run", "stable_step"]
+           "Options", "Result", "Striker", "run", "stable_step"]

@@ -295,12 +295,49 @@ def _flat(X, u, surf, ws, pos, comp, sign, gxi, k, g0, f, flags):
 
 
 @njit(cache=True)
+def _law(d, lx, lf, le):
+    """Force [N] and energy [J] of a piecewise-linear law (lx, lf) at approach d, with
+    le the cumulative energies at lx; beyond the last point the last slope goes on."""
+    if d <= 0.0:
+        return 0.0, 0.0
+    n = lx.shape[0]
+    j = n - 2
+    for i in range(n - 1):
+        if d < lx[i + 1]:
+            j = i
+            break
+    slope = (lf[j + 1] - lf[j]) / (lx[j + 1] - lx[j])
+    x = d - lx[j]
+    return lf[j] + slope * x, le[j] + lf[j] * x + 0.5 * slope * x * x
+
+
+@njit(cache=True)
+def _striker(X, u, surf, lw, pos, lx, lf, le, f):
+    """A rigid striker on the -a side of a surface whose force follows a 1D law of the
+    approach ``d = pos - sum_n lw_n (X_n + u_n)_a`` (the weights: a uniform pressure
+    over the patch, summing to 1), spread over the patch by the same weights (work
+    conjugate, so conservative). Returns (force on the striker along +a, energy)."""
+    abar = 0.0
+    for j in range(surf.shape[0]):
+        n = surf[j]
+        abar += lw[j] * (X[n, 0] + u[n, 0])
+    F, e = _law(pos - abar, lx, lf, le)
+    if F != 0.0:
+        for j in range(surf.shape[0]):
+            f[surf[j], 0] += F * lw[j]
+    return -F, e
+
+
+@njit(cache=True)
 def compute_forces(X, u, v, conn, dN, Nq, rq, wq, lam, mu, rho, cd, Le, axisym, linear,
                    bulk, b1, b2, sptr, snode, sw, gxi, ipairs, wsurf, wsign, wpos,
-                   gsurf, gpos, k, g0, fint, fc, iforce, wforce, flags):
+                   gsurf, gpos, k, g0, wlaw, lw, lx, lf, le, fint, fc, iforce, wforce,
+                   flags):
     """Internal and contact forces at (u, v). ``fint``, ``fc`` (nn, 2) are overwritten;
     ``iforce`` (n_interfaces,), ``wforce`` (n_walls,) receive the contact forces [N]
-    (interfaces: compressive > 0; walls: along +a on the wall). Returns (strain energy,
+    (interfaces: compressive > 0; walls: along +a on the wall). A wall with
+    ``wlaw[i] = 1`` is a rigid striker whose force follows the law ``(lx, lf, le)``
+    over the patch weights ``lw`` (aligned with ``snode``). Returns (strain energy,
     contact energy, viscous power)."""
     fint[:] = 0.0
     fc[:] = 0.0
@@ -325,8 +362,12 @@ def compute_forces(X, u, v, conn, dN, Nq, rq, wq, lam, mu, rho, cd, Le, axisym, 
     for i in range(wsurf.shape[0]):
         sk = wsurf[i]
         surf = snode[sptr[sk]:sptr[sk + 1]]
-        ws = sw[sptr[sk]:sptr[sk + 1]]
-        fw, ew = _flat(X, u, surf, ws, wpos[i], 0, wsign[i], gxi, k, g0, fc, flags)
+        if wlaw[i] == 1:
+            fw, ew = _striker(X, u, surf, lw[sptr[sk]:sptr[sk + 1]], wpos[i], lx, lf, le,
+                              fc)
+        else:
+            ws = sw[sptr[sk]:sptr[sk + 1]]
+            fw, ew = _flat(X, u, surf, ws, wpos[i], 0, wsign[i], gxi, k, g0, fc, flags)
         wforce[i] = fw
         ce += ew
     for i in range(gsurf.shape[0]):
@@ -341,9 +382,9 @@ def compute_forces(X, u, v, conn, dN, Nq, rq, wq, lam, mu, rho, cd, Le, axisym, 
 @njit(cache=True)
 def advance(nsteps, dt, t0, X, u, v, acc, mass, minv, conn, dN, Nq, rq, wq, lam, mu, rho,
             cd, Le, axisym, linear, bulk, b1, b2, sptr, snode, sw, gxi, ipairs, wsurf,
-            wsign, wpos, wvel, wacc, wminv, gsurf, gpos, k, g0, fint, fc, iforce, wforce,
-            flags, energy0, diss, rec_every, rec_t, rec_if, rec_wf, rec_en, rec_i0,
-            peak_if, tpeak_if, peak_wf, tpeak_wf, probe, rec_probe):
+            wsign, wpos, wvel, wacc, wminv, gsurf, gpos, k, g0, wlaw, lw, lx, lf, le, fint,
+            fc, iforce, wforce, flags, energy0, diss, rec_every, rec_t, rec_if, rec_wf,
+            rec_en, rec_i0, peak_if, tpeak_if, peak_wf, tpeak_wf, probe, rec_probe):
     """Advance ``nsteps`` central-difference (velocity Verlet) steps of ``dt`` [s].
 
     ``acc`` (nn, 2) and ``wacc`` hold the accelerations at the start and are updated.
@@ -369,8 +410,8 @@ def advance(nsteps, dt, t0, X, u, v, acc, mass, minv, conn, dN, Nq, rq, wq, lam,
             wpos[i] += dt * wvel[i]
         se, ce, pv = compute_forces(X, u, v, conn, dN, Nq, rq, wq, lam, mu, rho, cd, Le,
                                     axisym, linear, bulk, b1, b2, sptr, snode, sw, gxi,
-                                    ipairs, wsurf, wsign, wpos, gsurf, gpos, k, g0, fint,
-                                    fc, iforce, wforce, flags)
+                                    ipairs, wsurf, wsign, wpos, gsurf, gpos, k, g0, wlaw,
+                                    lw, lx, lf, le, fint, fc, iforce, wforce, flags)
         for n in range(nn):
             acc[n, 0] = (fc[n, 0] - fint[n, 0]) * minv[n, 0]
             acc[n, 1] = (fc[n, 1] - fint[n, 1]) * minv[n, 1]

@@ -29,7 +29,7 @@ from ._deps import Material, RunRefused, SceneError
 from .elements import element_omega2, lame, precompute
 from .meshes import BodyMesh
 
-__all__ = ["Body", "Flat", "Options", "Chain", "Result", "run", "stable_step"]
+__all__ = ["Body", "Flat", "Striker", "Options", "Chain", "Result", "run", "stable_step"]
 
 Kinematics = Literal["plane_strain", "axisymmetric"]
 
@@ -70,6 +70,40 @@ class Flat:
 
     mass: float
     velocity: float
+
+
+@dataclass(frozen=True)
+class Striker:
+    """An external rigid body (e.g. a sphere striker of a plane-strain chain) whose
+    force on body 0 follows a given 1D law.
+
+    The law's approach is ``d = x_s - a_bar``: ``x_s`` the striker's position, ``a_bar``
+    the mean axial position of a patch of body 0's left contact surface (``s <=
+    patch``), weighted as a uniform pressure over it; its force ``F(d)`` is spread over
+    the patch by the same weights (plane strain: over the cylinder's length, the
+    patch's out-of-plane measure). Work-conjugate, so conservative. The law must be
+    the *local* contact law (e.g. Hertz's sphere on a cylinder): the FE resolves the
+    body's own deformation below the patch, which a law measured between body centres
+    would count twice.
+
+    Attributes
+    ----------
+    mass : float
+        [kg], > 0.
+    velocity : float
+        Initial velocity along +a [m/s].
+    approach, force : array, shape (m,)
+        The law, piecewise linear through ``(approach_i, force_i)`` [m, N], starting at
+        (0, 0), approaches increasing, forces non-decreasing; the last slope continues.
+    patch : float
+        Half-width of the loaded patch [m], > 0 (at least one surface segment).
+    """
+
+    mass: float
+    velocity: float
+    approach: tuple[float, ...]
+    force: tuple[float, ...]
+    patch: float
 
 
 @dataclass(frozen=True)
@@ -192,6 +226,11 @@ class Chain:
     wminv: np.ndarray
     gsurf: np.ndarray
     gpos: np.ndarray
+    wlaw: np.ndarray
+    lw: np.ndarray
+    lx: np.ndarray
+    lf: np.ndarray
+    le: np.ndarray
     k: float
     g0: float
     h_contact: float
@@ -223,7 +262,7 @@ class Chain:
     @classmethod
     def build(cls, bodies: list[Body] | tuple[Body, ...], options: Options | None = None,
               gaps: list[float] | None = None, flat: Flat | None = None,
-              right_flat: Flat | None = None) -> Chain:
+              right_flat: Flat | None = None, striker: Striker | None = None) -> Chain:
         """Assemble bodies left to right.
 
         Parameters
@@ -238,6 +277,8 @@ class Chain:
             Makes the right wall (``options.wall`` must be on) a moving rigid flat of
             that mass and velocity (e.g. ``-V``: a cylinder squeezed between two flats,
             the set-up of the static calibration).
+        striker : Striker, optional
+            An external rigid striker on body 0 with its own 1D law (not with ``flat``).
         """
         o = options or Options()
         o.check()
@@ -262,7 +303,7 @@ class Chain:
                                  f"{len(b.materials)}")
             if not math.isfinite(b.velocity):
                 raise SceneError(f"bodies[{ib}].velocity", "must be finite (m/s)")
-            amin, amax = float(m.X[:, 0].min()), float(m.X[:, 0].max())
+            amin = float(m.X[:, 0].min())
             if ib > 0:
                 prev = bodies[ib - 1].mesh
                 a_c += float(prev.X[:, 0].max()) - amin + gaps[ib - 1]
@@ -282,7 +323,6 @@ class Chain:
             v0s.append(v0)
             offs.append(off)
             off += m.n_nodes
-            del amax
         X = np.vstack(Xs)
         conn = np.vstack(conns)
         rho = np.concatenate(rhos)
@@ -355,6 +395,37 @@ class Chain:
             wpos.append(float(bodies[0].mesh.X[:, 0].min()))
             wvel.append(flat.velocity)
             wminv.append(1.0 / flat.mass)
+        wlaw = [0] * len(wsurf)
+        lw = np.zeros(snode.size)
+        lx = np.array([0.0, 1.0])
+        lf = np.zeros(2)
+        le = np.zeros(2)
+        if striker is not None:
+            if flat is not None:
+                raise SceneError("striker", "a chain takes a flat or a striker, not both")
+            lx, lf, le = _law_table(striker)
+            _in("striker.mass", striker.mass, 0.0, math.inf, "kg")
+            if not math.isfinite(striker.velocity):
+                raise SceneError("striker.velocity", "must be finite (m/s)")
+            nodes = snode[sptr[1]:sptr[2]]
+            wseg = sw[sptr[1]:sptr[2] - 1].sum(axis=1)
+            # uniform pressure over the patch: each segment's weight to its two nodes
+            inside = X[nodes[1:], 1] <= striker.patch * (1 + 1e-9)
+            if not inside.any():
+                raise SceneError("striker.patch", f"must cover at least one contact "
+                                 f"segment (> {X[nodes[1], 1]:.3g} m), got "
+                                 f"{striker.patch!r}")
+            wl = np.zeros(nodes.size)
+            np.add.at(wl, np.arange(nodes.size - 1)[inside], 0.5 * wseg[inside])
+            np.add.at(wl, np.arange(1, nodes.size)[inside], 0.5 * wseg[inside])
+            wl /= wl.sum()
+            lw[sptr[1]:sptr[2]] = wl
+            wsurf.append(1)
+            wsign.append(-1)
+            wpos.append(float(np.sum(wl * X[nodes, 0])))
+            wvel.append(striker.velocity)
+            wminv.append(1.0 / striker.mass)
+            wlaw.append(1)
         gsurf = np.array([nsurf_b * i + 2 for i in range(len(bodies))]
                          if o.guide is not None else [], dtype=np.int64)
         gpos = np.full(gsurf.size, o.guide if o.guide is not None else 0.0)
@@ -365,7 +436,8 @@ class Chain:
         k = o.penalty_factor * es / h_c
         c_d = float(cd.max())
         v_max = max([abs(b.velocity) for b in bodies]
-                    + [abs(f.velocity) for f in (flat, right_flat) if f is not None] + [1e-6])
+                    + [abs(f.velocity) for f in (flat, right_flat, striker) if f is not None]
+        + [1e-6])
         g0 = (o.smoothing if o.smoothing is not None
               else o.smoothing_periods * v_max * h_c / c_d)
         # penalty frequency bound: every surface node's tributary area times k over its
@@ -381,6 +453,11 @@ class Chain:
                           (right_flat, offs[-1] + bodies[-1].mesh.right)):
             if fl is not None:
                 w_pen2 = max(w_pen2, 4.0 * k * float(trib[nodes].sum()) / fl.mass)
+        if striker is not None:
+            # the law's stiffest segment between the striker and the patch's nodes
+            kt = float(np.max(np.diff(lf) / np.diff(lx)))
+            pm = lw[sptr[1]:sptr[2]] / mass[snode[sptr[1]:sptr[2]]]
+            w_pen2 = max(w_pen2, 2.0 * kt * (1.0 / striker.mass + float(pm.max())))
         elem_len = np.sqrt(2.0 * np.abs(_areas(X, conn)))
         transit = float((elem_len / cd).min())
         return cls(bodies=bodies, options=o, flat=flat, right_flat=right_flat, X=X,
@@ -389,7 +466,8 @@ class Chain:
                    snode=snode, sw=sw, gxi=gxi, ipairs=ipairs,
                    wsurf=np.array(wsurf, dtype=np.int64), wsign=np.array(wsign, np.int64),
                    wpos0=np.array(wpos, dtype=float), wvel0=np.array(wvel, dtype=float),
-                   wminv=np.array(wminv, dtype=float), gsurf=gsurf, gpos=gpos, k=k,
+                   wminv=np.array(wminv, dtype=float), gsurf=gsurf, gpos=gpos,
+                   wlaw=np.array(wlaw, dtype=np.int64), lw=lw, lx=lx, lf=lf, le=le, k=k,
                    g0=float(g0), h_contact=h_c, omega_el=float(np.sqrt(w2.max())),
                    omega_pen=math.sqrt(w_pen2), transit=transit,
                    node_offset=np.array(offs, dtype=np.int64),
@@ -402,6 +480,24 @@ class Chain:
         lo = self.node_offset[i]
         hi = self.node_offset[i + 1] if i + 1 < len(self.bodies) else self.n_nodes
         return float(self.mass[lo:hi].sum())
+
+
+def _law_table(st: Striker) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    x = np.asarray(st.approach, dtype=float).ravel()
+    f = np.asarray(st.force, dtype=float).ravel()
+    if x.size < 2 or x.size != f.size or not (np.all(np.isfinite(x))
+                                               and np.all(np.isfinite(f))):
+        raise SceneError("striker.approach", "the law needs >= 2 finite points, as many "
+                                             "forces as approaches (m, N)")
+    if x[0] != 0.0 or f[0] != 0.0:
+        raise SceneError("striker.approach", "the law must start at (0 m, 0 N)")
+    if np.any(np.diff(x) <= 0) or np.any(np.diff(f) < 0):
+        raise SceneError("striker.force", "approaches must increase and forces must not "
+                                          "decrease")
+    if f[-1] <= 0:
+        raise SceneError("striker.force", "the law's forces are all zero")
+    e = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(x))])
+    return x, f, e
 
 
 def _areas(X: np.ndarray, conn: np.ndarray) -> np.ndarray:
@@ -571,8 +667,10 @@ def run(chain: Chain, t_end: float, n_records: int = 2000, dt: float | None = No
             chain.Le, axisym, not o.large_deformation, o.bulk_viscosity, o.b1, o.b2,
             chain.sptr, chain.snode, chain.sw, chain.gxi, chain.ipairs, chain.wsurf,
             chain.wsign)
+    law = (chain.wlaw, chain.lw, chain.lx, chain.lf, chain.le)
     se, ce, _ = kernels.compute_forces(*common, *elem, wpos, chain.gsurf, chain.gpos,
-                                       chain.k, chain.g0, fint, fc, iforce, wforce, flags)
+                                       chain.k, chain.g0, *law, fint, fc, iforce, wforce,
+                                       flags)
     acc[:] = (fc - fint) * chain.minv
     wacc[:] = wforce * chain.wminv
     ke0 = 0.5 * float(np.sum(chain.mass[:, None] * v**2 * (chain.minv > 0)))
@@ -606,7 +704,7 @@ def run(chain: Chain, t_end: float, n_records: int = 2000, dt: float | None = No
         n_done, nr = kernels.advance(
             n, dt, t, *common, acc, chain.mass, chain.minv, *elem[:-2], chain.wsurf,
             chain.wsign, wpos, wvel, wacc, chain.wminv, chain.gsurf, chain.gpos, chain.k,
-            chain.g0, fint, fc, iforce, wforce, flags, e0, diss, rec_every, rec_t, rec_if,
+            chain.g0, *law, fint, fc, iforce, wforce, flags, e0, diss, rec_every, rec_t, rec_if,
             rec_wf, rec_en, nrec, peak_if, tpeak_if, peak_wf, tpeak_wf, probes, rec_pr)
         done += n_done
         t = done * dt
