@@ -22,19 +22,25 @@ L = 0.01905
                     reason="ccx (CalculiX) not installed: apt-get install calculix-ccx")
 def test_calculix_cross_check(tmp_path):
     """Two solid aluminium cylinders (plane strain, the same mesh and penalty
-    stiffness), one at 0.5 m/s. CalculiX: the triangles extruded to C3D15 wedges,
+    stiffness), one at 0.5 m/s, on a mesh that resolves the contact (36 um segments,
+    contact half-width 50 um). CalculiX: the triangles extruded to C3D15 wedges,
     implicit alpha-method dynamics (consistent mass), face-to-face penalty contact,
-    0.2 us increments. Peak force within 3 % and its time within 5 %: the two codes
-    differ in element, mass matrix, integrator and contact discretisation, none in the
-    physics."""
-    m = half_section((R,), 0.0, h_contact=4e-4, grading=0.45)
+    0.1 us increments. Peak force within 1 % and its time within 3 % (the increment
+    is 1 % of it). Measured: -0.17 % and -1.2 % (ccx 637.0 N at 9.70 us, fe_dynamics
+    638.1 N at 9.82 us), about 150 s for ccx on this host.
+
+    On a mesh that does not resolve the contact (140 um segments) the two codes differ
+    by 3-7 % (ccx 634 N at 0.1 us increments, 650 N at 0.2 us; fe_dynamics 604-617 N
+    with the smoothing and penalty settings): each under-resolved contact has its own
+    error, so the cross-check is made where both are converged."""
+    m = half_section((R,), 0.0, h_contact=1e-4, grading=0.35)
     ch = Chain.build([Body(m, (AL,), velocity=0.5), Body(m, (AL,))],
-                     Options(length=L, wall=False, penalty_factor=10.0))
-    t_end = 14e-6  # past the peak (about 10 us)
+                     Options(length=L, wall=False))
+    t_end = 13e-6  # past the peak (about 10 us)
     r = run(ch, t_end, n_records=1000)
-    dat = calculix.run_ccx(calculix.pair_deck(ch, t_end, 0.2e-6), tmp_path)
+    dat = calculix.run_ccx(calculix.pair_deck(ch, t_end, 0.1e-6), tmp_path)
     t, F = calculix.contact_force(dat)
     i = int(np.argmax(F))
     assert i < F.size - 1  # the peak is inside the run
-    assert F[i] == pytest.approx(r.peak_interface[0], rel=0.03)
-    assert t[i] == pytest.approx(r.t_peak_interface[0], rel=0.05)
+    assert F[i] == pytest.approx(r.peak_interface[0], rel=0.01)
+    assert t[i] == pytest.approx(r.t_peak_interface[0], rel=0.03)
