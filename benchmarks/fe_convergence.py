@@ -1,6 +1,6 @@
 """Convergence and cost of the elastodynamic FE solver (granular.fe_dynamics).
 
-Writes benchmarks/fe_convergence.md: measured numbers only.
+Writes benchmarks/fe_convergence.md (or ``--out``): measured numbers only.
 
 Sections (``--sections``, default all):
 
@@ -9,6 +9,9 @@ Sections (``--sections``, default all):
 * ``squeeze``: a solid cylinder squeezed between two rigid flats of 20 times its mass
   at 0.5 m/s against the quasi-static one-degree-of-freedom model with the static FE
   calibration (``granular.mechanics.cylinders.compress``), three contact sizes;
+* ``pair``: two free solid cylinders at 0.5 m/s against the point-mass pair (a
+  measured difference: free identical bodies have no quasi-static limit);
+* ``cost``: the kernel's wall time per step and element by kinematics and switch;
 * ``tube``: two R/t = 20 tubes (the Chapter 4.1 section) colliding at 0.5 m/s: raw
   peak force, its time, how often the contact opens, and the same for the force
   low-passed at 20 kHz, for several meshes, against the point-mass model with the
@@ -170,12 +173,78 @@ def tube_section() -> list[str]:
     return lines + [""]
 
 
-SECTIONS = {"hertz": hertz_section, "squeeze": squeeze_section, "tube": tube_section}
+def pair_section() -> list[str]:
+    """Free identical solid cylinders: no quasi-static limit, a measured difference."""
+    V = 0.5
+    Fw = _calibration(tube(AL, 2 * R, L, 1.0), 3e-5)
+    law = PchipInterpolator(Fw.x * 2.0, Fw(Fw.x))
+    lines = ["## Two free solid cylinders colliding at 0.5 m/s against the point-mass pair",
+             "", "DEM: two point masses on the static calibration in the link reading. "
+             "Not a tolerance: the contact time and the cylinders' own modes scale alike "
+             "(sqrt(m/k)) at any speed, so the difference is physics the point masses "
+             "lack.", "",
+             _row(["h_contact [um]", "elements", "F_max FE [N]", "F_max DEM [N]", "err",
+                   "t(F_max) err", "t_c FE [us]", "t_c DEM [us]", "energy err"]),
+             _row(["---"] * 9)]
+    o = Options(kinematics="plane_strain", length=L, wall=False)
+    for h, g in ((1e-4, 0.35), (5e-5, 0.3)):
+        m = half_section((R,), 0.0, h_contact=h, grading=g)
+        ch = Chain.build([Body(m, (AL,), velocity=V), Body(m, (AL,))], o)
+        mc = ch.body_mass(0)
+
+        def rhs(t, y, mc=mc):
+            d = y[0] - y[1]
+            F = law(d) if d > 0 else 0.0
+            return [y[2], y[3], -F / mc, F / mc]
+
+        sol = solve_ivp(rhs, (0, 1.0), [0, 0, V, 0], method="DOP853", rtol=1e-10,
+                        atol=1e-16, dense_output=True,
+                        events=[lambda t, y: (y[0] - y[1]) if t > 1e-7 else 1.0])
+        te = sol.t_events[0][0]
+        tt = np.linspace(0, te, 20001)
+        Y = sol.sol(tt)
+        Fd = law(np.maximum(Y[0] - Y[1], 0.0))
+        r = run(ch, 1.5 * te, n_records=3000, stop_when_separated=True)
+        F = r.interface_force[:, 0]
+        on = np.nonzero(F > 0)[0]
+        lines.append(_row([f"{h * 1e6:.0f}", ch.n_elements, f"{r.peak_interface[0]:.1f}",
+                           f"{Fd.max():.1f}", f"{r.peak_interface[0] / Fd.max() - 1:+.2e}",
+                           f"{r.t_peak_interface[0] / tt[np.argmax(Fd)] - 1:+.2e}",
+                           f"{(r.t[on[-1]] - r.t[on[0]]) * 1e6:.2f}", f"{te * 1e6:.2f}",
+                           f"{r.energy_error:.1e}"]))
+        print(lines[-1], flush=True)
+    return lines + [""]
+
+
+def cost_section() -> list[str]:
+    """Wall time per step and element of the kernel, by kinematics and switch."""
+    lines = ["## Cost per step and element (one core)", "",
+             "A cylinder (or sphere) on a wall, 1 m/s, 20 000 steps after a warm-up run; "
+             "the median of three.", "",
+             _row(["kinematics", "large deformation", "bulk viscosity", "elements",
+                   "ns/(el step)"]), _row(["---"] * 5)]
+    m = half_section((R,), 0.0, h_contact=2e-4, grading=0.4)
+    for kin, large, bv in (("plane_strain", True, False), ("plane_strain", False, False),
+                           ("plane_strain", True, True), ("axisymmetric", True, False)):
+        ch = Chain.build([Body(m, (AL,), velocity=1.0)],
+                         Options(kinematics=kin, large_deformation=large, length=L,
+                                 bulk_viscosity=bv))
+        t_end = 20000 * ch.dt
+        run(ch, 100 * ch.dt, check=False)
+        ns = sorted(run(ch, t_end, check=False).ns_per_element_step for _ in range(3))[1]
+        lines.append(_row([kin, large, bv, ch.n_elements, f"{ns:.0f}"]))
+        print(lines[-1], flush=True)
+    return lines + [""]
+
+
+SECTIONS = {"hertz": hertz_section, "squeeze": squeeze_section, "tube": tube_section,
+            "pair": pair_section, "cost": cost_section}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sections", nargs="*", default=list(SECTIONS), choices=list(SECTIONS))
+    ap.add_argument("--out", type=Path, default=OUT, help="markdown file to write")
     args = ap.parse_args()
     out = ["# fe_dynamics: convergence and cost (measured)", "",
            f"Host: {os.cpu_count()} cores, load average at start "
@@ -186,8 +255,8 @@ def main() -> None:
         out += SECTIONS[name]()
         out.append(f"(section {name}: {time.perf_counter() - t0:.0f} s)")
         out.append("")
-    OUT.write_text("\n".join(out) + "\n")
-    print(f"wrote {OUT}")
+    args.out.write_text("\n".join(out) + "\n")
+    print(f"wrote {args.out}")
 
 
 if __name__ == "__main__":

@@ -184,7 +184,9 @@ def test_squeeze_quasi_static_against_the_calibrated_dem():
     """The quasi-static limit: a solid cylinder squeezed between two rigid flats of 20
     times its mass at 0.5 m/s each (the calibration's set-up) against the flat on the
     static large-deformation calibration ``mechanics.cylinders.compress``: peak force
-    within 3 %, its time within 3 % (measured +0.8 %, +1.7 % at a finer mesh).
+    within 3 %, its time within 3 % (measured on this mesh +0.4 %, +1.9 %; on finer
+    ones +1.0 %, +1.3 %, benchmarks/fe_convergence.md: the cylinder's own inertia at
+    M/m = 20).
 
     Free identical cylinders have no quasi-static limit (the contact time and the
     cylinder's own modes scale alike, sqrt(m/k), at any speed): that comparison is
