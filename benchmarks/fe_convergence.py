@@ -125,22 +125,25 @@ def _openings(t: np.ndarray, F: np.ndarray, t_max: float) -> int:
     return int(np.sum(on[:-1] & ~on[1:]))
 
 
-def tube_section() -> list[str]:
-    V = 0.5
+def tube_section(V: float = 0.5, cases=((2e-4, 0.4, 2, True), (1e-4, 0.35, 2, True),
+                                         (5e-5, 0.3, 2, True), (1e-4, 0.35, 3, True))
+                 ) -> list[str]:
     sec = tube(AL, 2 * R, L, 20.0)
-    Fw = _calibration(sec, 3e-4)
-    o = Options(kinematics="plane_strain", length=L, wall=False)
-    cases = [(2e-4, 0.4, 2), (1e-4, 0.35, 2), (5e-5, 0.3, 2), (1e-4, 0.35, 3)]
-    lines = ["## Two R/t = 20 tubes colliding at 0.5 m/s (Al 6061, 2R = l = 19.05 mm)", "",
+    Fw = _calibration(sec, 3e-4 * max(1.0, 0.5 * V))
+    lines = [f"## Two R/t = 20 tubes colliding at {V:g} m/s (Al 6061, 2R = l = 19.05 mm)",
+             "",
              "DEM: two point masses (the tubes' FE masses) on the static calibration in the "
              "link reading. Raw: the force at every step; LP: the recorded force "
              "low-passed at 20 kHz (4th-order Butterworth, forward-backward).", "",
-             _row(["h_contact [um]", "n_through", "elements", "dt [ns]", "raw F_max [N]",
+             _row(["h_contact [um]", "n_through", "large def.", "elements", "dt [ns]",
+                   "raw F_max [N]",
                    "t(raw F_max) [us]", "openings < 250 us", "LP F_max [N]",
                    "t(LP F_max) [us]", "DEM F_max [N]", "t DEM [us]", "energy err",
                    "wall [s]"]),
-             _row(["---"] * 13)]
-    for h, g, nt in cases:
+             _row(["---"] * 14)]
+    for h, g, nt, large in cases:
+        o = Options(kinematics="plane_strain", length=L, wall=False,
+                    large_deformation=large)
         m = half_section((R,), sec.r_void, h_contact=h, grading=g, n_through=nt)
         ch = Chain.build([Body(m, (AL,), velocity=V), Body(m, (AL,))], o)
         mc = ch.body_mass(0)
@@ -162,14 +165,13 @@ def tube_section() -> list[str]:
         F = r.interface_force[:, 0]
         fs = 1.0 / (r.t[1] - r.t[0])
         lp = sosfiltfilt(butter(4, 20e3, fs=fs, output="sos"), F)
-        lines.append(_row([f"{h * 1e6:.0f}", nt, ch.n_elements, f"{r.dt * 1e9:.3f}",
+        lines.append(_row([f"{h * 1e6:.0f}", nt, large, ch.n_elements, f"{r.dt * 1e9:.3f}",
                            f"{r.peak_interface[0]:.2f}",
                            f"{r.t_peak_interface[0] * 1e6:.2f}", _openings(r.t, F, 250e-6),
                            f"{lp.max():.3f}", f"{r.t[np.argmax(lp)] * 1e6:.1f}",
                            f"{Fd.max():.3f}", f"{tt[np.argmax(Fd)] * 1e6:.1f}",
                            f"{r.energy_error:.1e}", f"{r.wall_time:.1f}"]))
         print(lines[-1], flush=True)
-        np.savez(Path("/tmp") / f"fe_tube_{h:.0e}_{nt}.npz", t=r.t, F=F, lp=lp, tt=tt, Fd=Fd)
     return lines + [""]
 
 
@@ -237,8 +239,19 @@ def cost_section() -> list[str]:
     return lines + [""]
 
 
+def tube_slow_section() -> list[str]:
+    """The slowest case: 0.1 m/s, contact half-width about 2 um (not resolved)."""
+    return tube_section(0.1, ((1e-4, 0.35, 2, True), (5e-5, 0.3, 2, True)))
+
+
+def tube_fast_section() -> list[str]:
+    """10 m/s (App. K): large rotations against small-strain kinematics."""
+    return tube_section(10.0, ((1e-4, 0.35, 2, True), (1e-4, 0.35, 2, False)))
+
+
 SECTIONS = {"hertz": hertz_section, "squeeze": squeeze_section, "tube": tube_section,
-            "pair": pair_section, "cost": cost_section}
+            "pair": pair_section, "cost": cost_section, "tube_slow": tube_slow_section,
+            "tube_fast": tube_fast_section}
 
 
 def main() -> None:

@@ -263,7 +263,7 @@ def test_guide_walls_touch_a_squeezed_tube():
         r = run(ch, 60e-6, n_records=500)
         assert r.energy_error < 1e-5
         peaks.append(r.peak_wall[0])
-    assert peaks[1] > peaks[0] * 1.001
+    assert peaks[1] > peaks[0] * 1.2  # measured +73 %
 
 
 def test_refusals_and_input_errors():

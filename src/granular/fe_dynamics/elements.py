@@ -19,10 +19,11 @@ straight-sided small-strain stiffness; rank-sufficient, no spurious zero-energy 
 **Stable step.** The largest eigenfrequency of the assembled lumped system is bounded
 by the largest one of any element alone (the element eigenvalue inequality, Irons and
 Treharne), ``w_max^2 <= max_e lambda_max(K_e, M_e)``, computed here exactly per element
-at the reference configuration. :func:`stable_step` also returns the dilatational
-transit time ``L_e / c_d`` of the smallest element for comparison; for the six-node
-triangle with HRZ masses ``2 / w_e`` is about a fifth of it, so the eigenvalue bound,
-not the transit time, sets the step.
+at the reference configuration. :func:`granular.fe_dynamics.model.stable_step` also
+returns the dilatational transit time ``L_e / c_d`` of the smallest element for
+comparison; for the six-node triangle with HRZ masses ``2 / w_e`` is about a quarter
+of it (0.27 for a right triangle, ``L_e`` its leg), so the eigenvalue bound, not the
+transit time, sets the step.
 """
 
 from __future__ import annotations
