@@ -18,7 +18,7 @@ import os
 import time
 from pathlib import Path
 
-from granular.fe_dynamics.ch4 import hc_chain
+from granular.fe_dynamics.ch4 import hc_chain, hc_dataset
 
 OUT = Path(__file__).with_suffix(".md")
 
@@ -31,6 +31,8 @@ def main() -> None:
     ap.add_argument("--grading", type=float, default=0.45)
     ap.add_argument("--duration", type=float, default=None, help="simulated time [s]")
     ap.add_argument("--out", type=Path, default=OUT, help="markdown file to write")
+    ap.add_argument("--save", type=Path, default=None,
+                    help="folder for each run's netCDF dataset (not written by default)")
     args = ap.parse_args()
     rows = ["| v [m/s] | model | elements | dt [ns] | steps | energy err | F_1 raw [N] | "
             f"F_{args.n} raw [N] | F_1 LP [N] | F_{args.n} LP [N] | mu raw | mu LP | "
@@ -41,6 +43,10 @@ def main() -> None:
             r = hc_chain(n=args.n, velocity=v, ring_dynamics=ring, h_contact=args.h_contact,
                          grading=args.grading, duration=args.duration)
             i = r.info
+            if args.save is not None:
+                args.save.mkdir(parents=True, exist_ok=True)
+                hc_dataset(r).to_netcdf(args.save / f"hc_n{args.n}_v{v:g}_"
+                                                    f"{'fe' if ring else 'dem'}.nc")
             rows.append("| " + " | ".join([
                 f"{v:g}", "FE rings" if ring else "point masses",
                 str(i.get("elements", "-")),
