@@ -4,8 +4,8 @@ Writes benchmarks/fe_ch4.md: for short chains (N tubes, R/t = 20, M/m = 1, rigid
 at a few impact speeds, the raw and low-passed (20 kHz) peak particle forces, the
 mitigation ratio mu(N) = F_N,max / F_1,max, with FE ring dynamics and with the
 point-mass chain on the static calibration, and the wall time of each run. The text's
-mu(16) needs N = 20: at this host's cost (see the table) that is a long job, listed as
-such, not run here.
+mu(16) needs N = 20 (``--n 20``, benchmarks/fe_ch4_n20.md): tens of minutes per speed
+on this host, a long job rather than a pipeline rule.
 
 Run from the worktree: ``PYTHONPATH=src python benchmarks/fe_ch4.py [--n 4]
 [--velocities 0.1 1.0] [--duration 3.5e-3] [--out benchmarks/fe_ch4_n20.md]``.
