@@ -28,12 +28,16 @@ from __future__ import annotations
 import math
 import time as _time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ._deps import Material, SceneError
 from .meshes import half_section
 from .model import Body, Chain, Options, run
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 __all__ = ["HCRun", "hc_chain", "hc_dataset", "AL6061"]
 
@@ -188,7 +192,9 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
                  wall_time=_time.perf_counter() - t0, info=info)
 
 
-def _point_masses(n, velocity, r_over_t, mass_ratio, material, a, length, dur, dt_rec):
+def _point_masses(n: int, velocity: float, r_over_t: float, mass_ratio: float,
+                  material: Material, a: float, length: float, dur: float, dt_rec: float
+                  ) -> tuple[np.ndarray, np.ndarray, dict]:
     """The point-mass chain on the static calibration: impactor, n tubes, wall."""
     from scipy.integrate import solve_ivp
     from scipy.interpolate import PchipInterpolator
@@ -233,7 +239,7 @@ def _point_masses(n, velocity, r_over_t, mass_ratio, material, a, length, dur, d
     return t, F, {"tube_mass": m, "impactor_mass": mass[0], "calibration_points": w.size}
 
 
-def hc_dataset(res: HCRun):
+def hc_dataset(res: HCRun) -> xr.Dataset:
     """The run as an xarray Dataset (CF-style ``units`` and ``long_name`` on every
     variable and coordinate; the settings, mesh, step and energy error as attributes).
 
