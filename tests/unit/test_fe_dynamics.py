@@ -317,3 +317,24 @@ def test_external_striker_with_a_1d_law():
     with pytest.raises(SceneError, match="striker.patch"):
         Chain.build([Body(m, (AL,))], Options(length=L, wall=False),
                     striker=Striker(mc, V, (0.0, 1e-3), (0.0, 1.0), patch=1e-9))
+
+
+def test_hc_chain_runs_and_its_dataset_describes_itself():
+    """Chapter 4.1's runner on one tube (R/t = 20) struck at 1 m/s by an equal tube,
+    for 20 us: the run passes its energy check, the particle force is the mean of the
+    two contact forces, mu(1) = 1, and every variable and coordinate of the dataset has
+    CF units and long_name; bad input names its key."""
+    from granular.fe_dynamics.ch4 import hc_chain, hc_dataset
+
+    r = hc_chain(n=1, velocity=1.0, duration=20e-6, h_contact=4e-4, grading=0.5)
+    assert r.info["energy_error"] < 1e-4
+    assert r.contact_force.shape[1] == 2
+    np.testing.assert_allclose(r.particle_force[:, 0], r.contact_force.mean(axis=1))
+    assert r.mu[0] == 1.0 and r.f_max[0] > 1.0
+    ds = hc_dataset(r)
+    for name in list(ds.data_vars) + list(ds.coords):
+        assert ds[name].attrs.get("units") and ds[name].attrs.get("long_name"), name
+    with pytest.raises(SceneError, match="velocity"):
+        hc_chain(n=1, velocity=25.0)
+    with pytest.raises(SceneError, match="r_over_t"):
+        hc_chain(n=1, r_over_t=1.0)
