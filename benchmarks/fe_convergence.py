@@ -34,10 +34,9 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 from scipy.signal import butter, sosfiltfilt
 
-from granular.fe_dynamics import Body, Chain, Flat, Options, half_section, run
-
 # the moving module (granular.core -> granular.base) is imported in one place
-from granular.fe_dynamics._deps import Material
+from granular.base.materials import Material
+from granular.fe_dynamics import Body, Chain, Flat, Options, half_section, run
 from granular.fe_dynamics.analytic import hertz_impact
 from granular.mechanics.cylinders import compress, tube
 

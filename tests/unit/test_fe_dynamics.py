@@ -15,10 +15,10 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.interpolate import PchipInterpolator
 
-from granular.fe_dynamics import Body, Chain, Flat, Options, half_section, run, strip
-
 # the moving modules (granular.core -> granular.base) are imported in one place
-from granular.fe_dynamics._deps import Material, RunRefused, SceneError
+from granular.base.errors import RunRefused, SceneError
+from granular.base.materials import Material
+from granular.fe_dynamics import Body, Chain, Flat, Options, half_section, run, strip
 from granular.fe_dynamics.analytic import bar_speed, hertz_impact
 from granular.fe_dynamics.elements import element_omega2, lame, precompute
 from granular.mechanics.cylinders import compress, tube

@@ -10,10 +10,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from granular.fe_dynamics import Body, Chain, Options, calculix, half_section, run
-
 # the moving module (granular.core -> granular.base) is imported in one place
-from granular.fe_dynamics._deps import Material
+from granular.base.materials import Material
+from granular.fe_dynamics import Body, Chain, Options, calculix, half_section, run
 
 AL = Material("al6061", 68.9e9, 2700.0, 0.33)
 R = 0.01905 / 2

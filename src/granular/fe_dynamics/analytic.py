@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from scipy.integrate import quad
 
-from ._deps import Material
+from granular.base.materials import Material
 
 __all__ = ["bar_speed", "HertzImpact", "hertz_impact"]
 

@@ -32,7 +32,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ._deps import Material, SceneError
+from granular.base.errors import SceneError
+from granular.base.materials import Material
+
 from .meshes import half_section
 from .model import Body, Chain, Options, run
 

@@ -26,9 +26,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from granular.base.errors import SceneError
 from granular.mechanics.mesh import quarter_mesh
-
-from ._deps import SceneError
 
 __all__ = ["BodyMesh", "half_section", "strip"]
 

@@ -24,8 +24,10 @@ from typing import Literal
 
 import numpy as np
 
+from granular.base.errors import RunRefused, SceneError
+from granular.base.materials import Material
+
 from . import kernels
-from ._deps import Material, RunRefused, SceneError
 from .elements import element_omega2, lame, precompute
 from .meshes import BodyMesh
 
