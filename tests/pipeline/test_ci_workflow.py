@@ -115,9 +115,10 @@ def _set_modulus(workdir: Path, name: str, factor: float) -> float:
 def test_one_percent_modulus_change_fails_the_gate_with_a_table(ci_run, tmp_path):
     work = clone_run(ci_run, tmp_path / "perturbed")
     _set_modulus(work, "pvc_ch2", 1.01)
-    # only the study that uses the material and what reads it rerun
+    # only the studies that use the material (the validation chains' PVC cover; the
+    # mechanics study's Table 1 pair) and what reads them rerun
     jobs = dry_jobs(work)
-    assert jobs.get("ch2_study") == 1 and "ch1_study" not in jobs and "ch3_study" not in jobs
+    assert jobs.get("ch2_study") == 2 and "ch1_study" not in jobs and "ch3_study" not in jobs
     smk(work, "--cores", "2")
     with pytest.raises(AssertionError) as info:
         gate.check(work / "results")

@@ -36,12 +36,11 @@ def cluster(tmp_path_factory):
 
 def test_profile_dry_run(ci_run):
     jobs = dry_jobs(ci_run, "ch3", "--forceall", "--profile", PROFILE)
-    assert jobs["ch3_study"] == 3 and jobs["ch3_table"] == 4, jobs
+    assert jobs["ch3_study"] == 3 and jobs["ch3_render"] == 1, jobs
 
 
-#: Chapter 3's studies and one of its tables: both kinds of job (a study's sweep and a
-#: short job that reads it; the figures are short jobs of the same kind, and each job
-#: costs the scheduler's polling, so the whole target took 157 s of the suite)
+#: Chapter 3's studies and one of its tables: both kinds of job (a study's sweep and the
+#: render job that reads them: every figure and table of the chapter)
 SLURM_TARGETS = ("results/ch3/sensor.nc", "results/ch3/groups.nc", "results/ch3/decay.nc",
                  "results/tables/ch3/table3.csv")
 
