@@ -51,6 +51,10 @@ class RunResult:
         Seconds spent in the kernel.
     refinements : int
         How many times the step was refined to meet ``energy_tolerance``.
+    validity_limit : ndarray (L,)
+        Largest approach [m] each link's law holds for: the smaller of its calibrated
+        range (``Law.valid_approach``) and its small-strain limit
+        (``System.size_limits``); inf where neither bounds it.
     """
 
     system: System
@@ -86,6 +90,54 @@ class RunResult:
     #: the kernel's link arrays of the run (``System.links()``), kept so that queries
     #: of the result do not rebuild them
     link_arrays: Links | None = field(default=None, repr=False)
+    validity_limit: np.ndarray | None = None
+
+    # ------------------------------------------------------------ validity of the laws
+    @property
+    def beyond_validity(self) -> np.ndarray:
+        """Links (indices) whose largest approach exceeded the range their law holds
+        for (:attr:`validity_limit`; ``beyond_range`` is the calibrated part of it)."""
+        if self.validity_limit is None:
+            return np.zeros(0, dtype=np.int64)
+        return np.flatnonzero(self.dmax > self.validity_limit)
+
+    @property
+    def validity_ratio(self) -> float:
+        """Worst largest approach over its validity limit, over the links with a finite
+        limit (> 1: beyond it; 0 when no link has one or none closed)."""
+        if self.validity_limit is None:
+            return 0.0
+        lim = self.validity_limit
+        ok = np.isfinite(lim) & (lim > 0)
+        if not np.any(ok):
+            return 0.0
+        return float(max(0.0, np.max(np.maximum(self.dmax[ok], 0.0) / lim[ok])))
+
+    @property
+    def links_closed(self) -> int:
+        """Links that carried load at some time: bonds always, contacts that closed
+        (largest approach > 0)."""
+        return int(np.count_nonzero(self.system.bonded | (self.dmax > 0.0)))
+
+    @property
+    def nothing_tested(self) -> str | None:
+        """Why the run's checks saw nothing, or None when they did.
+
+        An energy error of 0 relative to a dynamic energy of 0, or a stability margin
+        that is infinite because no link ever carried stiffness, is not a perfect run:
+        the checks had nothing to measure. Returns ``"no contact formed"`` (no link
+        carried stiffness: a striker moving away, a piston pulling away, a striker
+        stopped by damping before it touched), ``"no motion"`` (links loaded, but no
+        kinetic energy, stored energy change or input work at any sample), else None.
+        """
+        if self.links_closed == 0 or not np.isfinite(self.stability_margin):
+            return "no contact formed"
+        E = self.member_energy if self.member_energy is not None else self.energy[:, None, :]
+        dyn = (np.max(E[..., 1] + np.abs(E[..., 2] - E[0, :, 2]), axis=0)
+               + np.max(np.abs(E[..., 4]), axis=0))
+        if not np.any(dyn > 0):
+            return "no motion"
+        return None
 
     @property
     def momentum_error(self) -> float:

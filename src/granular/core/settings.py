@@ -8,7 +8,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Numerics", "Record"]
+__all__ = ["Numerics", "Record", "BODY_STEP_SECONDS", "MAX_WORK"]
+
+#: Kernel time of one body and one step [s] as measured on the project's 2-core virtual
+#: machine (``benchmarks/bench_work.py``, report ``benchmarks/work.md``): the median
+#: over plain Hertz chains of 10^4 to 10^6 spheres (velocity Verlet, one core). Used
+#: only to estimate wall times (``granular check``, the work bound's message); it is a
+#: measurement of one machine, not a promise: small chains, batches and optional terms
+#: cost more per body and step, and a loaded machine takes longer.
+BODY_STEP_SECONDS = 1.5e-8
+
+#: Default bound of a run's work [body-steps] (``Numerics.max_work``): about an hour
+#: at :data:`BODY_STEP_SECONDS`.
+MAX_WORK = 2.5e11
 
 
 @dataclass(frozen=True)
@@ -45,6 +57,10 @@ class Numerics:
     max_record_bytes : float
         A run whose recorded time series would take more memory is refused before it
         starts (raise ``record.interval`` or record fewer bodies).
+    max_work : float
+        A run whose steps times bodies (its work, in body-steps) exceed this is refused
+        before it starts; a scene raises it with ``numerics.max_work`` (default
+        :data:`MAX_WORK`, about an hour at the measured :data:`BODY_STEP_SECONDS`).
     """
 
     safety: float = 400.0
@@ -56,6 +72,7 @@ class Numerics:
     refinements: int = 2
     max_steps: int = 2_000_000_000
     max_record_bytes: float = 4.0 * 2**30
+    max_work: float = MAX_WORK
 
     def substeps(self) -> np.ndarray:
         """Substep weights of one step (velocity Verlet: one; the triple jump: three)."""

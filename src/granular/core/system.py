@@ -71,6 +71,13 @@ class System:
         gate conserves momentum, which gating the whole Laplacian on both contacts
         would not). The total contact force (elastic + viscous) can be briefly tensile
         just before a contact opens, as in Eq. 14. None: off.
+    length_scale : ndarray, shape (L,) or None
+        Size [m] of each link against which its approach is judged: the kind's
+        small-strain limit is ``valid_strain * size`` and an approach reaching the size
+        means the bodies passed through each other (:attr:`link_size`). None: the
+        spacing (centre distance at touch; for a wall link, the particle's centre to
+        the wall). A link with a size <= 0 or not finite is not judged by size.
+        It changes no step of the integration, only what a run reports and refuses.
     body_label, link_label : list of str
         Names for datasets (``"striker"``, ``"p1"``, ``"wall"``...).
     """
@@ -89,6 +96,7 @@ class System:
     friction_acc: np.ndarray | None = None
     onsite_rate: np.ndarray | None = None
     dashpot: np.ndarray | None = None
+    length_scale: np.ndarray | None = None
     body_label: list[str] = field(default_factory=list)
     link_label: list[str] = field(default_factory=list)
     laws: InitVar[list[Law] | None] = None
@@ -130,7 +138,7 @@ class System:
             raise ValueError(f"System.kind: codes must be in [0, {n_kinds - 1}] (the "
                              "registered link kinds)")
         for name, size in (("f_ext", b), ("friction_acc", b), ("onsite_rate", b),
-                           ("dashpot", nl)):
+                           ("dashpot", nl), ("length_scale", nl)):
             arr = getattr(self, name)
             if arr is not None:
                 arr = np.asarray(arr, dtype=np.float64)
@@ -172,6 +180,27 @@ class System:
         """Boolean mask (L,) of links whose kind is a bond (tension, no gap)."""
         flags = np.array([k.bonded for k in registry.kinds()], dtype=bool)
         return flags[self.kind] if self.n_links else np.zeros(0, dtype=bool)
+
+    @property
+    def link_size(self) -> np.ndarray:
+        """Size [m] of every link, shape (L,): ``length_scale``, or the spacing."""
+        return self.spacing if self.length_scale is None else self.length_scale
+
+    def size_limits(self) -> np.ndarray:
+        """Approach [m] of every link beyond which its law's small-strain basis is gone,
+        shape (L,): the kind's ``valid_strain`` times :attr:`link_size` (inf where the
+        kind has no such limit or the link no size)."""
+        strain = np.array([k.valid_strain for k in registry.kinds()])[self.kind]
+        size = self.link_size
+        ok = np.isfinite(size) & (size > 0) & np.isfinite(strain)
+        return np.where(ok, np.where(ok, strain, 0.0) * np.where(ok, size, 0.0), np.inf)
+
+    def pass_through_limits(self) -> np.ndarray:
+        """Approach [m] of every link at which its bodies' centres meet (they have
+        passed through each other), shape (L,): :attr:`link_size` (inf where the link
+        has no size)."""
+        size = self.link_size
+        return np.where(np.isfinite(size) & (size > 0), size, np.inf)
 
     @property
     def stateful(self) -> bool:
@@ -285,6 +314,8 @@ def concatenate(systems: list[System]) -> tuple[System, list[slice], list[slice]
         friction_acc=cat("friction_acc", False),
         onsite_rate=cat("onsite_rate", False),
         dashpot=cat("dashpot", True),
+        length_scale=(None if all(s.length_scale is None for s in systems)
+                      else np.concatenate([s.link_size for s in systems])),
         body_label=[f"s{k}.{lab}" for k, s in enumerate(systems) for lab in s.body_label],
         link_label=[f"s{k}.{lab}" for k, s in enumerate(systems) for lab in s.link_label],
     )

@@ -21,6 +21,22 @@ the gap for contacts)::
     valid_approach(P, l) -> float     largest approach the law is calibrated for (inf
                                       for closed forms); a run records links beyond it
 
+Range of validity
+-----------------
+Every kind states where it holds, in two parts that a run checks after the kernel on
+the largest approach of each link (``RunResult.dmax``):
+
+* ``valid_approach(P, l)`` [m]: an absolute range from the law's own parameters (a
+  tabulated law's last calibration point; inf for the closed forms);
+* ``valid_strain`` (a plain float): the approach as a fraction of the link's size
+  (``System.link_size``, the centre distance of the two bodies at touch unless the
+  system says otherwise) at which the law's small-strain basis is gone, with the reason
+  in ``validity``.
+
+A link beyond ``min(valid_approach, valid_strain * size)`` is recorded in the dataset
+and warned about; a link whose approach reaches its size itself (the bodies' centres
+have met: they passed through each other) makes the run refused, whatever the law.
+
 Only ``force``, ``energy`` and ``stiffness`` have to be written for a stateless kind:
 the state update defaults to none, the two inverses to a bisection of the kind's own
 energy and force (:func:`increasing_inverse`), softening to False and the calibrated
@@ -178,6 +194,13 @@ class LawKind:
     width : callable, optional
         ``width(P_row) -> int``: how many columns of ``P`` one link's law uses, when it
         varies (a table); default ``len(params)``.
+    valid_strain : float
+        Largest approach as a fraction of the link's size (``System.link_size``) for
+        which the law's basis holds (see the module docstring); inf: no such limit (the
+        law's own ``valid_approach`` is its range). Not a numba function: the check
+        runs after the kernel, and the kernel's generated code does not depend on it.
+    validity : str
+        One line: which limit ``valid_strain`` (or ``valid_approach``) is and why.
     """
 
     name: str
@@ -197,8 +220,13 @@ class LawKind:
     force_simd: Any = None
     parse: Callable[[dict, str], Law] | None = None
     width: Callable[[np.ndarray], int] | None = None
+    valid_strain: float = math.inf
+    validity: str = ""
 
     def __post_init__(self) -> None:
+        if not self.valid_strain > 0.0:
+            raise ValueError(f"link kind {self.name!r}: valid_strain must be > 0 (inf: no "
+                             f"limit), got {self.valid_strain!r}")
         for fn, inv in (("approach_for_energy", self.energy),
                         ("approach_for_force", self.force)):
             if getattr(self, fn) is not None:

@@ -177,4 +177,5 @@ def _member(res: RunResult, s: System, k: int, m: int, bs: slice, ls: slice,
         energy_error=float(res.member_energy_error[k]), nsteps=res.nsteps,
         wall_time=res.wall_time / m, numerics=res.numerics, refinements=res.refinements,
         member_energy=E, member_energy_error=res.member_energy_error[k:k + 1],
-        beyond_range=beyond_range(dmax, Lk), link_arrays=Lk)
+        beyond_range=beyond_range(dmax, Lk), link_arrays=Lk,
+        validity_limit=None if res.validity_limit is None else res.validity_limit[ls])

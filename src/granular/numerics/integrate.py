@@ -28,6 +28,15 @@ Checks (a run that fails either is refused and nothing is returned)
   the dynamic energy ``max_t [KE + |PE - PE(0)|] + max_t |W_input|``, must be <=
   ``energy_tolerance``. A run whose step came from ``safety`` and misses it is
   repeated with the step its error asks for (``Numerics.refinements``).
+
+Bounds (checked before any step, by :func:`run_bounds`; ``granular check`` applies the
+same ones with the same messages): the step count (``max_steps``), the work in
+body-steps (``max_work``) and the memory of the records (``max_record_bytes``).
+
+Validity of the laws (checked after the kernel on each link's largest approach): a
+link beyond the range its law holds for (:func:`validity_limits`) is recorded and
+warned about; a link whose approach reaches its size (the bodies passed through each
+other) makes the run refused.
 """
 
 from __future__ import annotations
@@ -36,18 +45,20 @@ import logging
 import math
 import time as _time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
 from granular.base.errors import RunRefused, SceneError
 from granular.core.results import RunResult
-from granular.core.settings import Numerics, Record
+from granular.core.settings import BODY_STEP_SECONDS, Numerics, Record
 from granular.core.system import Links, System
 from granular.numerics import kernel
 
-__all__ = ["beyond_range", "check_interval", "choose_dt", "run",
-           "run_checked",
-           "stability_limit",
+__all__ = ["beyond_range", "check_interval", "choose_dt", "run", "run_bounds",
+           "run_checked", "validity_limits", "refuse_pass_through", "warn_validity",
+           "RunBounds",
+           "stability_limit", "estimated_seconds",
            "energy_errors", "CHUNK_SECONDS"]
 
 LOGGER = logging.getLogger("granular.run")
@@ -56,6 +67,10 @@ LOGGER = logging.getLogger("granular.run")
 #: signal handler or a progress report takes effect between chunks.
 CHUNK_SECONDS = 0.2
 _FIRST_CHUNK = 4096  # steps of the first chunk, before the kernel's speed is known
+# ... and at most this many body-steps in it (about 16 ms at the measured cost): a
+# chain of 10^6 bodies takes 15 ms a step, and 4096 of its steps would hold a signal
+# back for a minute
+_FIRST_CHUNK_WORK = 2**20
 
 
 def _energy_available(s: System, links: Links | None = None) -> float:
@@ -137,6 +152,95 @@ def check_interval(record: Record, dt: float) -> None:
                                             "leave it out to record every step")
 
 
+@dataclass(frozen=True)
+class RunBounds:
+    """What a run will take, from :func:`run_bounds`.
+
+    Attributes
+    ----------
+    nsteps : int
+        Steps.
+    work : float
+        Steps times bodies [body-steps].
+    record_bytes : float
+        Memory of the recorded time series [bytes].
+    seconds : float
+        Estimated kernel time [s] (:func:`estimated_seconds`).
+    """
+
+    nsteps: int
+    work: float
+    record_bytes: float
+    seconds: float
+
+
+def estimated_seconds(work: float) -> float:
+    """Kernel time [s] of ``work`` body-steps at the cost measured on the project's
+    machine (:data:`granular.core.settings.BODY_STEP_SECONDS`)."""
+    return float(work) * BODY_STEP_SECONDS
+
+
+def _duration_text(seconds: float) -> str:
+    """A wall time in the unit that reads best (``0.2 s``, ``14 min``, ``3.5 days``)."""
+    if not math.isfinite(seconds):
+        return "forever"
+    for unit, size in (("years", 365.25 * 86400.0), ("days", 86400.0), ("h", 3600.0),
+                       ("min", 60.0)):
+        if seconds >= 2.0 * size:
+            return f"{seconds / size:.3g} {unit}"
+    return f"{seconds:.2g} s"
+
+
+def _steps_needed(duration: float, dt: float) -> float:
+    """Steps of ``dt`` in ``duration`` (a float: it may be beyond any integer)."""
+    return math.ceil(duration / dt - 1e-9) if duration / dt < 1e300 else math.inf
+
+
+def run_bounds(s: System, duration: float, record: Record, numerics: Numerics,
+               dt: float) -> RunBounds:
+    """Check a run at step ``dt`` [s] against the bounds of ``numerics`` before it
+    starts: its steps (``max_steps``), its work in body-steps (``max_work``) and the
+    memory of its records (``max_record_bytes``). ``granular check`` calls this too,
+    so it refuses what ``granular run`` refuses, with the same message.
+
+    Raises
+    ------
+    RunRefused
+        A bound is exceeded; the message names it and what to change.
+    """
+    steps_f = _steps_needed(duration, dt)
+    if not steps_f <= numerics.max_steps:
+        raise RunRefused(f"the run needs {steps_f:.3g} steps of {dt:.3e} s, above "
+                         f"numerics.max_steps {numerics.max_steps:.3g}: shorten the "
+                         "duration or check the contact stiffness and masses")
+    nsteps = max(1, int(steps_f))
+    work = float(nsteps) * s.n_bodies
+    if work > numerics.max_work:
+        raise RunRefused(f"the run is {work:.3g} body-steps ({nsteps:.3g} steps of "
+                         f"{s.n_bodies:.3g} bodies, about "
+                         f"{_duration_text(estimated_seconds(work))} at "
+                         f"{BODY_STEP_SECONDS * 1e9:.3g} ns a body-step measured on the "
+                         f"project's machine), above numerics.max_work "
+                         f"{numerics.max_work:.3g}: shorten the duration or use fewer "
+                         "particles, or raise numerics.max_work in the scene")
+    dt_run = duration / nsteps
+    every = 1 if record.interval is None else int(min(max(1.0, round(record.interval / dt_run)),
+                                                      nsteps))
+    nrec = nsteps // every + 1
+    n_links = s.n_links if record.links is None else len(record.links)
+    n_bodies = s.n_bodies if record.bodies is None else len(record.bodies)
+    width = ((n_links if "contact_force" in record.fields else 0)
+             + n_bodies * (int("velocity" in record.fields)
+                           + int("displacement" in record.fields)) + 1)
+    nbytes = 8.0 * nrec * width
+    if nbytes > numerics.max_record_bytes:
+        raise RunRefused(f"the recorded time series would take {nbytes / 2**30:.1f} "
+                         f"GiB ({nrec:.3g} samples x {width:.3g} columns), above "
+                         f"numerics.max_record_bytes: raise record.interval or record fewer "
+                         "particles and contacts")
+    return RunBounds(nsteps, work, nbytes, estimated_seconds(work))
+
+
 def _index(sel, size: int) -> np.ndarray:
     if sel is None:
         return np.arange(size, dtype=np.int64)
@@ -209,6 +313,9 @@ def run_checked(s: System, duration: float, record: Record | None = None,
         refined += 1
     res.refinements = refined
     if check:
+        # bodies that passed through each other first: the energy and stability
+        # figures of such a run would describe a chain that cannot exist
+        refuse_pass_through(res, members, member_names)
         if not math.isfinite(res.energy_error) or res.energy_error > numerics.energy_tolerance:
             where = ""
             if members is not None and res.member_energy_error is not None:
@@ -236,12 +343,7 @@ def run_checked(s: System, duration: float, record: Record | None = None,
                 f"min_stability_margin {numerics.min_stability_margin} (dt = {res.dt:.3e} "
                 f"s, dt_crit = {res.dt_crit:.3e} s); raise numerics.safety or lower "
                 f"numerics.dt")
-    out = res.beyond_range
-    if out.size:  # a calibrated (tabulated) law used past its last point: say so
-        LOGGER.warning("links %s left their law's calibrated range (largest approach %s "
-                       "over %s m); the law continues linearly there",
-                       out[:8].tolist(), np.round(res.dmax[out[:8]], 12).tolist(),
-                       [s.law(int(l)).valid_approach for l in out[:8]])
+    warn_validity(res, members, member_names)
     return res
 
 
@@ -292,12 +394,7 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
                    1)
     member_b, member_l, M = members
     subs = numerics.substeps()
-    steps_f = math.ceil(duration / dt - 1e-9)
-    if not steps_f <= numerics.max_steps:
-        raise RunRefused(f"the run needs {steps_f:.3g} steps of {dt:.3e} s, above "
-                         f"numerics.max_steps {numerics.max_steps:.3g}: shorten the "
-                         "duration or check the contact stiffness and masses")
-    nsteps = max(1, int(steps_f))
+    nsteps = run_bounds(s, duration, record, numerics, dt).nsteps
     dt = duration / nsteps
     every = 1 if record.interval is None else int(min(max(1.0, round(record.interval / dt)),
                                                       nsteps))
@@ -309,12 +406,6 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
     rec_F = "contact_force" in record.fields
     rec_v = "velocity" in record.fields
     rec_u = "displacement" in record.fields
-    width = (links.size if rec_F else 0) + bodies.size * (int(rec_v) + int(rec_u)) + 1
-    if 8.0 * nrec * width > numerics.max_record_bytes:
-        raise RunRefused(f"the recorded time series would take {8.0 * nrec * width / 2**30:.1f} "
-                         f"GiB ({nrec} samples x {width} columns), above "
-                         f"numerics.max_record_bytes: raise record.interval or record fewer "
-                         "particles and contacts")
     Rc = kernel.Rec(every, links, bodies, rec_F, rec_v, rec_u,
                     np.zeros((nrec, links.size) if rec_F else (0, 0)),
                     np.zeros((nrec, bodies.size) if rec_v else (0, 0)),
@@ -338,7 +429,7 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
     t0 = _time.perf_counter()
     kernel.start(u, v, B, Lk, Fl, kin, Rc, Pk, W)
     done = 0
-    chunk = min(nsteps, _FIRST_CHUNK)
+    chunk = min(nsteps, _FIRST_CHUNK, max(1, _FIRST_CHUNK_WORK // max(1, s.n_bodies)))
     status = 0
     while done < nsteps:
         upto = min(nsteps, done + chunk)
@@ -348,8 +439,9 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
         if status != 0:
             raise RunRefused(f"state became non-finite at step {step} of {nsteps} "
                              f"(dt = {dt:.3e} s): the run is unstable")
-        # size the next chunk to the measured speed (at most 8x the last one)
-        chunk = int(max(256, min(8 * chunk, CHUNK_SECONDS * (upto - done) / max(el, 1e-9))))
+        # size the next chunk to the measured speed (at most 8x the last one; a single
+        # step when one step already takes longer than a chunk should)
+        chunk = int(max(1, min(8 * chunk, CHUNK_SECONDS * (upto - done) / max(el, 1e-9))))
         done = upto
         if progress is not None and done < nsteps:
             progress(done, nsteps)
@@ -381,7 +473,91 @@ def _integrate(s: System, duration: float, record: Record, numerics: Numerics, d
         state=Lk.S, dt=dt, dt_crit=dt_crit, stability_margin=dt_crit / dt,
         energy_error=energy_error, nsteps=nsteps, wall_time=wall, numerics=numerics,
         member_energy=member_E, member_energy_error=member_err,
-        beyond_range=beyond_range(dmax, Lk), link_arrays=Lk)
+        beyond_range=beyond_range(dmax, Lk), link_arrays=Lk,
+        validity_limit=validity_limits(s, Lk))
+
+
+def validity_limits(s: System, links: Links) -> np.ndarray:
+    """Largest approach [m] each link's law holds for, shape (L,): the smaller of its
+    calibrated range (``LawKind.valid_approach``, one numba pass) and its small-strain
+    limit (``valid_strain`` times the link's size, :meth:`System.size_limits`)."""
+    return np.minimum(kernel.valid_approaches(links), s.size_limits())
+
+
+def _link_names(s: System, idx: np.ndarray, member_l: np.ndarray | None,
+                member_names: list[str] | None) -> str:
+    """``contact 3 (p3-p4)``, or with the batch member named, for messages."""
+    out = []
+    for l in idx:
+        where = ""
+        if member_l is not None:
+            m = int(member_l[l])
+            where = f" of batch member {member_names[m] if member_names else m}"
+        out.append(f"link {int(l)} ({s.link_label[int(l)]}){where}")
+    return ", ".join(out)
+
+
+def refuse_pass_through(res: RunResult,
+                        members: tuple[np.ndarray, np.ndarray, int] | None = None,
+                        member_names: list[str] | None = None) -> None:
+    """Refuse a run in which a link's largest approach reached its size
+    (``System.pass_through_limits``): the bodies' centres met, they passed through each
+    other, whatever the law said (a zero-stiffness law under load, an impact far beyond
+    any contact law).
+
+    Raises
+    ------
+    RunRefused
+        Naming the worst link, its approach, its size and what its law holds to.
+    """
+    s = res.system
+    dmax = res.dmax
+    member_l = None if members is None else members[1]
+    through = np.flatnonzero(dmax >= s.pass_through_limits())
+    if through.size:
+        w = through[np.argmax(dmax[through] / s.link_size[through])]
+        kind = registry_name(s, int(w))
+        raise RunRefused(
+            f"the bodies of {_link_names(s, np.array([w]), member_l, member_names)} passed "
+            f"through each other: its approach reached {dmax[w]:.3g} m, "
+            f"{100 * dmax[w] / s.link_size[w]:.0f} % of their size {s.link_size[w]:.3g} m "
+            f"({through.size} link(s) in all); its {kind} law holds to "
+            f"{res.validity_limit[w]:.3g} m. The impact is far beyond what the contact "
+            "laws describe: lower the striker or piston velocity, or give a stiffer law")
+
+
+def warn_validity(res: RunResult,
+                  members: tuple[np.ndarray, np.ndarray, int] | None = None,
+                  member_names: list[str] | None = None) -> None:
+    """Warn (on :data:`LOGGER`, one message) about the links whose largest approach went
+    beyond the range their law holds for (``res.validity_limit``); the datasets record
+    their count and the worst ratio."""
+    s = res.system
+    dmax = res.dmax
+    member_l = None if members is None else members[1]
+    out = res.beyond_validity
+    if out.size:
+        ratio = dmax[out] / res.validity_limit[out]
+        w = out[np.argmax(ratio)]
+        kind = registry_name(s, int(w))
+        why = _validity_reason(kind)
+        LOGGER.warning("%d link(s) beyond the range their law holds for; worst %s: approach "
+                       "%.3g m, %.3g times its %s law's limit %.3g m (%s)", out.size,
+                       _link_names(s, np.array([w]), member_l, member_names),
+                       dmax[w], float(ratio.max()), kind, res.validity_limit[w], why)
+
+
+def registry_name(s: System, link: int) -> str:
+    """The kind name of a link's law."""
+    from granular.laws import registry
+
+    return registry.kind_of(int(s.kind[link])).name
+
+
+def _validity_reason(kind: str) -> str:
+    from granular.laws import registry
+
+    return registry.by_name(kind).validity or "its calibrated range"
 
 
 def beyond_range(dmax: np.ndarray, links: Links) -> np.ndarray:

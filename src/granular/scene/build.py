@@ -16,6 +16,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -547,7 +548,10 @@ def scene_hash(system: System, duration: float, record: Record, numerics: Numeri
         h.update(name.encode())
         if arr is not None:
             h.update(np.ascontiguousarray(arr).tobytes())
-    h.update(repr((float(duration), record, numerics)).encode())
+    # max_work bounds a run, it does not change one; left out of the hash (as it was
+    # before the bound existed) so that a scene's hash names the same run as before
+    num = re.sub(r", max_work=[^,)]*", "", repr(numerics))
+    h.update(repr((float(duration), record)).encode()[:-1] + b", " + num.encode() + b")")
     return h.hexdigest()
 
 

@@ -1,5 +1,10 @@
 """Link kind ``bond``: a linear bonded spring ``F = K d``, tension and compression,
-the gap ignored; ``P = [K]`` (the internal springs of layered particles)."""
+the gap ignored; ``P = [K]`` (the internal springs of layered particles).
+
+Validity: a linear spring stands for a piece of elastic solid at small strain (a layer of
+a composite particle: its size is the layer's thickness), so it holds to a strain
+``d / size`` of :data:`granular.laws.kinds.power.LINEAR_STRAIN` (10 %).
+"""
 
 from __future__ import annotations
 
@@ -8,6 +13,7 @@ import math
 import numba as nb
 
 from granular.laws.base import Law, LawKind
+from granular.laws.kinds.power import LINEAR_STRAIN
 
 __all__ = ["KIND", "bonded_spring"]
 
@@ -46,4 +52,7 @@ KIND = LawKind(
     name="bond", params=(("K", "N m^-1"),), bonded=True,
     force=_bond_force, energy=_bond_energy, stiffness=_bond_stiffness,
     approach_for_energy=_bond_d_energy, approach_for_force=_bond_d_force,
+    valid_strain=LINEAR_STRAIN,
+    validity="a linear spring for an elastic solid at small strain: holds to 10 % of its "
+             "length",
     description="linear bonded spring F = K d (tension and compression)")

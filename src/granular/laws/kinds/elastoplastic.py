@@ -7,6 +7,11 @@ deformation, and reloading yields again where the shifted yield band says.
 force is ``H d_p`` with ``H = k k_h / (k - k_h)`` (linear kinematic hardening): the
 elastic band is ``H d_p - F_yt <= F <= H d_p + F_yc``. In a scene: ``{law:
 elastoplastic, k, yield_force[, yield_tension, hardening]}``.
+
+Validity: a bilinear spring with linear kinematics (the plastic deformation adds to the
+elastic one, no change of the section): small-strain plasticity, which holds to a
+strain ``d / size`` of :data:`granular.laws.kinds.power.LINEAR_STRAIN` (10 %); beyond it
+the bar's shortening changes its own stiffness and yield force.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ import numba as nb
 
 from granular.base.checks import in_range, mapping, positive, required
 from granular.laws.base import Law, LawKind
+from granular.laws.kinds.power import LINEAR_STRAIN
 
 __all__ = ["KIND", "elastoplastic"]
 
@@ -128,5 +134,7 @@ KIND = LawKind(
     n_state=1, state_names=("plastic_deformation",), bonded=True,
     force=_ep_force, energy=_ep_energy, stiffness=_ep_stiffness, update=_ep_update,
     approach_for_energy=_ep_d_energy, approach_for_force=_ep_d_force, parse=parse,
+    valid_strain=LINEAR_STRAIN,
+    validity="small-strain (bilinear) plasticity of a bar: holds to 10 % of its length",
     description="bilinear elastic-plastic spring with kinematic hardening (residual "
                 "deformation after yield)")

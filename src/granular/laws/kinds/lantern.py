@@ -34,6 +34,16 @@ extension limit ``2a (cos theta0 - cos theta_min)``, ``1 / (2a sin theta_min)``,
 a bond (the cell is glued to both panels). ``k_max`` is a bound of the tangent
 stiffness over the whole law, computed by the constructor
 (:func:`granular.physics.kirigami.unit_law`); the time step takes it.
+
+Validity (folding limit): the kinematic map above is exact from the extension limit
+theta_min to the full fold theta = 90 deg (``d_full``); beyond it the unit is the
+densification spring, the model's stated stand-in for the folded petals pressed
+through their thickness (Chapter 4.2 drives its first cells into it on purpose). Neither
+branch has a strain of its own to bound it (the paper's thickness is not among the
+parameters), so the law is declared to hold until the unit is compressed to nothing:
+no ``valid_strain``, and an approach reaching the unit's size (its rest length, the
+link's spacing) is refused as bodies passing through each other. Extension below
+theta_min is not judged (the run tracks the largest approach only).
 """
 
 from __future__ import annotations
@@ -228,5 +238,7 @@ KIND = LawKind(
     name="lantern", params=P_NAMES, n_state=1, state_names=("plastic_hinge_rotation",),
     bonded=True, force=_force, energy=_energy, stiffness=_stiffness, update=_update,
     approach_for_energy=_d_energy, approach_for_force=_d_force,
+    validity="folding map exact to the full fold, then densification, to the unit's "
+             "rest length",
     description="kirigami lantern folding unit: petals folding at elastic-plastic hinges "
                 "(virtual work), then densification (Zhang sec. 4.2)")

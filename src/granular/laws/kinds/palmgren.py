@@ -1,6 +1,13 @@
 """Link kind ``palmgren``: Palmgren's line contact of parallel cylinders ``F = K
 d^(10/9)`` (Zhang Eqs. 16-17); ``P = [K]``. Its constructors from geometry are in
-:mod:`granular.laws.contact`."""
+:mod:`granular.laws.contact`.
+
+Validity: like Hertz's, a small-contact law (a contact strip of half-width ``b << R`` on
+bodies that act as half-spaces; Palmgren fitted it to rollers under working loads).
+The chord of the overlap gives ``b^2`` of the order of ``R* d``, so the same bound as
+Hertz's, ``b / R = 0.1``, is an approach of 1 % of the centre distance at touch
+(:data:`granular.laws.kinds.hertz.SMALL_CONTACT_STRAIN`).
+"""
 
 from __future__ import annotations
 
@@ -10,6 +17,7 @@ import numba as nb
 
 from granular.laws.base import LawKind
 from granular.laws.fastpow import power as _fpow
+from granular.laws.kinds.hertz import SMALL_CONTACT_STRAIN
 
 __all__ = ["KIND", "N_PALMGREN"]
 
@@ -57,5 +65,7 @@ KIND = LawKind(
     name="palmgren", params=(("K", "N m^-10/9"),),
     force=_palmgren_force, energy=_palmgren_energy, stiffness=_palmgren_stiffness,
     approach_for_energy=_palmgren_d_energy, approach_for_force=_palmgren_d_force,
-    force_simd=_palmgren_force_simd,
+    force_simd=_palmgren_force_simd, valid_strain=SMALL_CONTACT_STRAIN,
+    validity="Palmgren line contact of a narrow strip, b << R: holds to b/R = 0.1, an "
+             "approach of 1 % of the centre distance",
     description="Palmgren line contact F = K d^(10/9) (Zhang Eqs. 16-17)")

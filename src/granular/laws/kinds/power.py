@@ -4,6 +4,14 @@ any n > 0 (n < 1 softens: the stiffness is unbounded at first touch).
 ``P = [K, n]``. :func:`power_law` gives the Hertz or Palmgren kind when n is their
 exponent (their closed forms are faster). In a scene: ``{k, n}`` or ``{law: power, k,
 n}``.
+
+Validity: a phenomenological law with no contact geometry of its own (a fitted contact,
+a linear penalty contact of two flat faces, Eq. 45's softening contacts), so the bound
+is that of small-strain elasticity of the bodies it joins: an approach of
+:data:`LINEAR_STRAIN` = 10 % of the size (the centre distance at touch). For n = 1 this
+is literally the strain of the spring's length; at 10 % the linear theory under any
+such law is gone. (A power law with Hertz's or Palmgren's exponent is of their kind and
+takes their tighter small-contact bound.)
 """
 
 from __future__ import annotations
@@ -17,7 +25,11 @@ from granular.laws.base import Law, LawKind
 from granular.laws.fastpow import power as _fpow
 from granular.laws.kinds.palmgren import N_PALMGREN
 
-__all__ = ["KIND", "power_law"]
+__all__ = ["KIND", "LINEAR_STRAIN", "power_law"]
+
+#: approach / size at which a law resting on small-strain elasticity is gone (10 %
+#: engineering strain); the power, bond and elastic-plastic kinds take it
+LINEAR_STRAIN = 0.1
 
 
 @nb.njit
@@ -95,4 +107,7 @@ KIND = LawKind(
     force=_power_force, energy=_power_energy, stiffness=_power_stiffness,
     approach_for_energy=_power_d_energy, approach_for_force=_power_d_force,
     softening=_power_softening, force_simd=_power_force_simd, parse=parse,
+    valid_strain=LINEAR_STRAIN,
+    validity="a contact law on small-strain elasticity: holds to an approach of 10 % of "
+             "the centre distance",
     description="compression-only power law F = K d^n (Zhang Eq. 3/45)")

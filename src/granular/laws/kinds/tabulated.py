@@ -8,6 +8,11 @@ derivative. Beyond the last point the force goes on linearly with the end slope,
 the run records that the link left the calibrated range. In a scene: ``{law:
 tabulated, approach: [...], force: [...]}``.
 
+Validity: the calibrated range, the last point of the table (``valid_approach``): a
+calibration states where it holds, and no strain bound is added to it (a hollow
+cylinder's law is calibrated far into its collapse). An approach reaching the link's
+size is refused like any other's (the bodies passed through each other).
+
 ``P[l] = [m, x_0..x_(m-1), F_0.., s_0.., E_0.., M_0..]``: knots x [m] (x_0 = 0), forces
 F [N] (F_0 = 0), slopes s [N/m] of the cubic, stored energy E [J] at the knots (exact
 integrals of the cubic), and M_i [N/m], the largest slope of the cubic on [0, x_i] (the
@@ -228,6 +233,11 @@ def parse(spec: dict, key: str) -> Law:
                                               f"numbers ({unit})")
         cols.append([number(v, f"{key}.{name}[{i}]", f"a finite number ({unit})")
                      for i, v in enumerate(x)])
+    if not any(f > 0.0 for f in cols[1]):
+        # every force 0: the contact carries no load, and bodies pass through each other
+        raise SceneError(f"{key}.force", "must rise above 0 N somewhere: a law of zero "
+                                         "force everywhere holds no load (the bodies "
+                                         "would pass through each other)")
     try:
         return tabulated(cols[0], cols[1], "tabulated law (scene)")
     except ValueError as exc:
@@ -243,5 +253,7 @@ KIND = LawKind(
     force=_tab_force, energy=_tab_energy, stiffness=_tab_stiffness,
     approach_for_energy=_tab_d_energy, approach_for_force=_tab_d_force,
     valid_approach=_tab_valid, parse=parse, width=_width,
+    validity="its calibrated range (the last point of the table; the force continues "
+             "linearly with the end slope beyond it)",
     description="monotone force-approach table, shape-preserving cubic (calibrated range "
                 "recorded)")
