@@ -129,24 +129,50 @@ def _install_signal_handlers() -> None:
 
 
 # ----------------------------------------------------------------------------- progress
-class _Progress:
-    """A progress line on a terminal: ``steps done / total (percent), ETA``.
+#: seconds between progress lines when stderr is not a terminal
+PROGRESS_LINE_SECONDS = 30.0
 
-    Silent unless ``stream`` is a terminal and the run has lasted ``after`` seconds;
-    redrawn at most every ``every`` seconds; erased by :meth:`close`.
+
+def _count(n: float) -> str:
+    """A count in short form: exact below a million, else three digits (``1.99e+07``)."""
+    return f"{int(n)}" if n < 1e6 else f"{n:.3g}"
+
+
+def _eta(seconds: float) -> str:
+    """A time left in the unit that reads best (``4 s``, ``2.5 min``, ``3.5 days``)."""
+    if not math.isfinite(seconds):
+        return "?"
+    for unit, size in (("days", 86400.0), ("h", 3600.0), ("min", 60.0)):
+        if seconds >= 2.0 * size:
+            return (f"{seconds / size:.2g} {unit}" if seconds < 10 * size
+                    else f"{seconds / size:.0f} {unit}")
+    return f"{seconds:.0f} s" if seconds >= 1.0 else f"{seconds:.2g} s"
+
+
+class _Progress:
+    """Progress of a run on stderr: ``steps done / total (percent), ETA``.
+
+    On a terminal: one line, drawn once the run has lasted ``after`` seconds, redrawn
+    at most every ``every`` seconds and erased by :meth:`close`. Anywhere else (a file,
+    a pipe, a batch system's log): a full line every ``every_line`` seconds
+    (:data:`PROGRESS_LINE_SECONDS`), the first that long after the start, so that a long
+    run says it is alive and how long it has left.
     """
 
-    def __init__(self, stream: IO[str], after: float = 2.0, every: float = 0.25) -> None:
+    def __init__(self, stream: IO[str], after: float = 2.0, every: float = 0.25,
+                 every_line: float | None = None) -> None:
         import time
 
         self._clock = time.monotonic
         try:
-            self.enabled = stream.isatty()
+            self.tty = stream.isatty()
         except (AttributeError, ValueError):
-            self.enabled = False
+            self.tty = False
+        if every_line is None:
+            every_line = PROGRESS_LINE_SECONDS
         self.stream = stream
-        self.after = after
-        self.every = every
+        self.after = after if self.tty else every_line
+        self.every = every if self.tty else every_line
         self.start = self._clock()
         self.pass_start = self.start
         self.last_draw = 0.0
@@ -155,8 +181,6 @@ class _Progress:
         self.drawn = False
 
     def __call__(self, done: int, total: int) -> None:
-        if not self.enabled:
-            return
         now = self._clock()
         if done < self.last_done:  # the run is repeated with a finer step
             self.npass += 1
@@ -168,30 +192,39 @@ class _Progress:
         frac = min(1.0, done / total)
         elapsed = now - self.pass_start
         eta = elapsed * (1.0 - frac) / frac if frac > 0 else math.inf
-        eta_s = "?" if not math.isfinite(eta) else (f"{eta:.0f} s" if eta < 120
-                                                     else f"{eta / 60:.0f} min")
         again = f" (pass {self.npass}, finer step)" if self.npass > 1 else ""
-        self.stream.write(f"\rgranular: {done}/{total} steps ({100 * frac:.0f} %), "
-                          f"ETA {eta_s}{again}\x1b[K")
-        self.stream.flush()
-        self.drawn = True
+        text = (f"granular: {_count(done)}/{_count(total)} steps ({100 * frac:.0f} %), "
+                f"ETA {_eta(eta)}{again}")
+        try:
+            if self.tty:
+                self.stream.write(f"\r{text}\x1b[K")
+                self.drawn = True
+            else:
+                self.stream.write(text + "\n")
+            self.stream.flush()
+        except (OSError, ValueError):  # stderr closed: the run goes on
+            pass
 
     def close(self) -> None:
-        if self.drawn:
+        if self.drawn and self.tty:
             self.stream.write("\r\x1b[K")
             self.stream.flush()
             self.drawn = False
 
 
 # ----------------------------------------------------------------------------- commands
-def _time_step(scene: Any) -> tuple[float, float, int]:
-    """The scene's step, its limit and step count, or a refusal naming the cause
-    (the same checks as :func:`granular.numerics.integrate.run`)."""
-    from granular.numerics.integrate import check_interval, choose_dt
+def _time_step(scene: Any) -> tuple[float, float, Any]:
+    """The scene's step, its limit and what the run will take (steps, work, records,
+    estimated time), or a refusal naming the cause: the checks
+    :func:`granular.numerics.integrate.run` makes before its first step, with their
+    messages (time step, record interval, ``max_steps``, ``max_work``,
+    ``max_record_bytes``)."""
+    from granular.numerics.integrate import check_interval, choose_dt, run_bounds
 
     dt, dt_crit = choose_dt(scene.system, scene.duration, scene.numerics)
     check_interval(scene.record, dt)
-    return dt, dt_crit, max(1, math.ceil(scene.duration / dt - 1e-9))
+    return dt, dt_crit, run_bounds(scene.system, scene.duration, scene.record,
+                                   scene.numerics, dt)
 
 
 def _materials_path(args: argparse.Namespace) -> Any:
@@ -217,11 +250,16 @@ def _execute(args: argparse.Namespace) -> int:
     from granular.scene.build import build_scene
 
     scene = build_scene(raw, mats)
-    dt, dt_crit, steps = _time_step(scene)
+    dt, dt_crit, bounds = _time_step(scene)
     if args.cmd == "check":
-        print(f"{escape(scene.name, 200)}: {scene.n_particles} particles, "
-              f"{scene.system.n_links} contacts, dt = {dt:.3e} s (limit {dt_crit:.3e} s), "
-              f"{steps} steps")
+        from granular.core.settings import BODY_STEP_SECONDS
+
+        print(f"{escape(scene.name, 200)}: {_count(scene.n_particles)} particles, "
+              f"{_count(scene.system.n_links)} contacts, dt = {dt:.3e} s (limit "
+              f"{dt_crit:.3e} s), {_count(bounds.nsteps)} steps, {bounds.work:.3g} "
+              f"body-steps, estimated {_eta(bounds.seconds)} of computing (at "
+              f"{BODY_STEP_SECONDS * 1e9:.3g} ns a body-step, measured on the project's "
+              f"machine)")
         return 0
     from granular.io.dataset import to_dataset, write_netcdf
     from granular.numerics.integrate import run
@@ -229,16 +267,60 @@ def _execute(args: argparse.Namespace) -> int:
     progress = _Progress(sys.stderr)
     kwargs = {"progress": progress} if "progress" in inspect.signature(run).parameters else {}
     try:
-        res = run(scene.system, scene.duration, scene.record, scene.numerics, **kwargs)
+        with _warnings_as_lines(progress):
+            res = run(scene.system, scene.duration, scene.record, scene.numerics, **kwargs)
     finally:
         progress.close()
     _written.clear()
     write_netcdf(to_dataset(res, scene.hash, scene.name), args.output,
                  on_replaced=lambda: _written.append(escape(str(args.output), 200)))
-    print(f"{escape(str(args.output), 200)}: {res.nsteps} steps of {res.dt:.3e} s, energy "
-          f"error {res.energy_error:.1e}, stability margin {res.stability_margin:.0f}, "
-          f"{res.wall_time:.2f} s")
+    nothing = res.nothing_tested
+    if nothing:
+        # an energy error of 0 and an infinite margin measured nothing: say so, on the
+        # result line and as a warning
+        what = "contact forces" if nothing == "no contact formed" else "motion"
+        _say("warning", f"{nothing}: the energy error ({res.energy_error:.1e}) and the "
+                        f"stability margin ({res.stability_margin:.3g}) measured no "
+                        f"{what}; check striker.velocity (positive is toward the chain), "
+                        "piston.velocity and damping")
+        checks = f"checks saw nothing ({nothing})"
+    else:
+        checks = (f"energy error {res.energy_error:.1e}, stability margin "
+                  f"{res.stability_margin:.0f}")
+    print(f"{escape(str(args.output), 200)}: {_count(res.nsteps)} steps of {res.dt:.3e} s, "
+          f"{checks}, {res.wall_time:.2f} s")
     return 0
+
+
+def _warnings_as_lines(progress: _Progress) -> Any:
+    """A context in which the run's warnings (logger ``granular``) go to stderr as
+    ``granular: warning: ...``, one line each (a terminal's progress line erased
+    first), and not through Python's last-resort handler."""
+    import contextlib
+    import logging
+
+    class _Lines(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            try:
+                progress.close()
+                _say("warning", record.getMessage())
+            except Exception:  # noqa: BLE001 - a warning must not stop the run
+                pass
+
+    @contextlib.contextmanager
+    def ctx() -> Any:
+        log = logging.getLogger("granular")
+        handler = _Lines(logging.WARNING)
+        log.addHandler(handler)
+        old = log.propagate
+        log.propagate = False
+        try:
+            yield
+        finally:
+            log.removeHandler(handler)
+            log.propagate = old
+
+    return ctx()
 
 
 # invisible characters escaped even when granular.base.safety is not (or half) imported:

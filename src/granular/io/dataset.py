@@ -1,14 +1,22 @@
 """Run results as self-describing xarray Datasets, and atomic netCDF writes.
 
 Every variable carries CF-style ``units`` and ``long_name``; the provenance (package
-version, git commit, scene hash, integrator, dt, stability margin, energy error) sits
-in the global attributes.
+version, git commit, scene hash, integrator, dt, stability margin, energy error) and
+what the run's checks saw (links beyond the range their law holds for, links that
+closed) sit in the global attributes.
+
+Every file the package writes follows the CF conventions 1.8 (:func:`cf_encoded`:
+``Conventions`` and ``history``, no fill value on coordinate variables, integers of the
+types CF 1.8 knows), checked by the IOOS ``compliance-checker --test=cf:1.8`` in
+``tests/unit/test_cf.py``. CF 1.8 is named, not 1.10: it is the newest version that
+checker tests, and it reports a file naming another as not following it.
 """
 
 from __future__ import annotations
 
 import os
 import subprocess
+import time
 from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
@@ -24,7 +32,11 @@ from granular.io.variables import attrs
 from granular.laws import registry
 
 __all__ = ["to_dataset", "batch_dataset", "write_netcdf", "provenance", "git_commit",
-           "study_attrs", "open_study", "CHECKED_ATTRS"]
+           "study_attrs", "open_study", "cf_encoded", "validity_attrs", "CHECKED_ATTRS",
+           "CONVENTIONS"]
+
+#: the conventions every written dataset names (see the module docstring)
+CONVENTIONS = "CF-1.8"
 
 
 @lru_cache(maxsize=1)
@@ -62,13 +74,36 @@ def provenance(res: RunResult, scene_hash: str = "", scene_name: str = "") -> di
         "energy_error": res.energy_error,
         "energy_tolerance": res.numerics.energy_tolerance,
         "links_beyond_calibrated_range": int(res.beyond_range.size),
+        **validity_attrs([res]),
         "dt_refinements": res.refinements,
         "integrator_order": res.numerics.order,
         "momentum_error": res.momentum_error,
         "nsteps": res.nsteps,
         "references": "W. Zhang, Stress Wave Propagation and Tunability in 1D Granular "
                       "Systems (PhD dissertation, dir. J. Xu)",
-        "Conventions": "CF-1.10",
+        "Conventions": CONVENTIONS,
+    }
+
+
+def validity_attrs(results: list[RunResult]) -> dict:
+    """What the runs' checks saw, as global attributes.
+
+    ``links_beyond_validity``: links (of all runs) whose largest approach went beyond
+    the range their law holds for (the calibrated range of a tabulated law, which
+    ``links_beyond_calibrated_range`` counts alone, or a closed-form law's small-strain
+    limit); ``validity_ratio_max``: the worst largest approach over its limit (> 1:
+    beyond it; 0: no law with a limit, or no link closed); ``links_closed``: links that
+    carried load; ``checks_note``: ``"no contact formed"`` or ``"no motion"`` when the
+    energy error and stability margin of a run measured nothing (empty otherwise).
+    """
+    notes = sorted({r.nothing_tested for r in results if r.nothing_tested})
+    return {
+        "links_beyond_validity": int(sum(r.beyond_validity.size for r in results)),
+        "validity_ratio_max": float(max((r.validity_ratio for r in results), default=0.0)),
+        "links_closed": int(sum(r.links_closed for r in results)),
+        "checks_note": ", ".join(notes) if len(results) == 1 else
+        (f"{sum(bool(r.nothing_tested) for r in results)} of {len(results)} runs: "
+         + ", ".join(notes) if notes else ""),
     }
 
 
@@ -218,6 +253,7 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None,
     OutputError
         The filesystem refused the file.
     """
+    ds = cf_encoded(ds)
     try:
         return write_atomic(lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"), path, isolate,
                             on_replaced)
@@ -235,6 +271,48 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None,
         msg = str(exc).split(": ", 1)[-1] if str(exc).startswith("RuntimeError") else str(exc)
         raise OutputError(str(path), f"the netCDF library failed writing ({msg}){free}"
                           ) from None
+
+
+#: integer types CF 1.8 knows (section 2.2); a wider one is written as the narrowest
+#: of these that holds its values
+_CF_INTS = (np.int8, np.int16, np.int32)
+
+
+def cf_encoded(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` as it is written, following CF 1.8.
+
+    The values are not touched: a shallow copy gains ``Conventions`` (when it has none)
+    and a line of ``history`` (appended to any it has), and the encoding of its
+    variables (any they had is kept) writes coordinate variables without
+    ``_FillValue`` (CF 2.5.1: a coordinate has no missing values) and 64-bit and
+    unsigned integers, which CF 1.8 does not list (2.2), as the narrowest signed type
+    that holds them (read back with the same values).
+
+    Returns
+    -------
+    xarray.Dataset
+        The copy to write (``ds`` itself is left as it was).
+    """
+    out = ds.copy(deep=False)
+    out.attrs = dict(ds.attrs)
+    out.attrs.setdefault("Conventions", CONVENTIONS)
+    stamp = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
+    line = f"{stamp} written by granular-chains {__version__}"
+    old = str(out.attrs.get("history", "")).strip()
+    out.attrs["history"] = f"{old}\n{line}" if old else line
+    cf_ints = [np.dtype(t) for t in _CF_INTS]
+    for name, var in out.variables.items():
+        if name in out.dims and var.dims == (name,):
+            var.encoding["_FillValue"] = None
+        dt = np.dtype(var.encoding.get("dtype", var.dtype))
+        if np.issubdtype(dt, np.integer) and dt not in cf_ints and var.dtype.kind in "iu":
+            vals = var.values
+            lo, hi = (int(vals.min()), int(vals.max())) if vals.size else (0, 0)
+            for t in cf_ints:
+                if np.iinfo(t).min <= lo and hi <= np.iinfo(t).max:
+                    var.encoding["dtype"] = t
+                    break
+    return out
 
 
 def study_attrs(results: list[RunResult], hashes: list[str], name: str) -> dict:
@@ -261,10 +339,11 @@ def study_attrs(results: list[RunResult], hashes: list[str], name: str) -> dict:
         "energy_error": max(r.energy_error for r in results),
         # links of all runs whose tabulated law was used past its last point
         "links_beyond_calibrated_range": int(sum(r.beyond_range.size for r in results)),
+        **validity_attrs(results),
         "energy_tolerance": max(r.numerics.energy_tolerance for r in results),
         "references": "W. Zhang, Stress Wave Propagation and Tunability in 1D Granular "
                       "Systems (PhD dissertation, dir. J. Xu)",
-        "Conventions": "CF-1.10",
+        "Conventions": CONVENTIONS,
     }
 
 
