@@ -59,16 +59,26 @@ class LinkKind:
 def pack(laws: list[Law]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per-link arrays of a list of laws: kind codes (L,), parameters P (L, kp) and
     initial state S (L, ks), zero-padded to the widest law."""
-    L = len(laws)
-    kp = max((len(w.params) for w in laws), default=1)
-    ks = max((len(w.state) for w in laws), default=0)
-    kind = np.array([w.code for w in laws], dtype=np.int64)
-    P = np.zeros((L, max(kp, 1)))
-    S = np.zeros((L, ks))
+    # one row per distinct Law object, then indexed: a chain of 10^6 contacts holds a
+    # handful of laws, and a Python loop over every link took most of a scene's build
+    first: dict[int, int] = {}
+    distinct: list[Law] = []
+    idx = np.empty(len(laws), dtype=np.int64)
     for i, w in enumerate(laws):
+        j = first.get(id(w))
+        if j is None:
+            j = first[id(w)] = len(distinct)
+            distinct.append(w)
+        idx[i] = j
+    kp = max((len(w.params) for w in distinct), default=1)
+    ks = max((len(w.state) for w in distinct), default=0)
+    kind = np.array([w.code for w in distinct], dtype=np.int64)
+    P = np.zeros((len(distinct), max(kp, 1)))
+    S = np.zeros((len(distinct), ks))
+    for i, w in enumerate(distinct):
         P[i, : len(w.params)] = w.params
         S[i, : len(w.state)] = w.state
-    return kind, P, S
+    return kind[idx], P[idx], S[idx]
 
 
 def effective_modulus(m1: Material, m2: Material | None) -> float:

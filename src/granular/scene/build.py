@@ -296,12 +296,21 @@ def _links(head: _Head, bodies: list[Body], end: _End, forced: dict[int, C.Law]
         laws = [_auto_law(head.body, bodies[0], None, "striker.contact" if head.is_striker
                           else "particles[0].contact")]
     spacing = [0.5 * (head.body.diameter + bodies[0].diameter)]
+    # the particles of a group are alike, so the law between two groups is one object
+    # (built once, not once per contact: 10^6 contacts took most of a scene's build)
+    between: dict[tuple[int, int], C.Law] = {}
     for k in range(N - 1):
         a, b = bodies[k], bodies[k + 1]
-        key = (f"particles[{b.group}].contact" if a.group == b.group
-               else f"contacts (contact {k + 1}, between particles[{a.group}] and "
-                    f"particles[{b.group}])")
-        laws.append(forced[k + 1] if k + 1 in forced else _auto_law(a, b, None, key))
+        if k + 1 in forced:
+            laws.append(forced[k + 1])
+        else:
+            law = between.get((a.group, b.group))
+            if law is None:
+                key = (f"particles[{b.group}].contact" if a.group == b.group
+                       else f"contacts (contact {k + 1}, between particles[{a.group}] and "
+                            f"particles[{b.group}])")
+                law = between[(a.group, b.group)] = _auto_law(a, b, None, key)
+            laws.append(law)
         spacing.append(0.5 * (a.diameter + b.diameter))
     if end.kind == "wall":
         if N in forced:
@@ -458,11 +467,15 @@ def _record(raw: dict, N: int, L: int, duration: float) -> Record:
                   fields=tuple(series), interval=interval)
 
 
+#: largest numerics.max_work a scene may give [body-steps] (years of computing)
+MAX_WORK_LIMIT = 1.0e18
+
+
 def _numerics(raw: dict) -> Numerics:
     """``numerics``: integrator settings."""
     nk = mapping(raw.get("numerics", {}), "numerics",
                  {"safety", "dt", "energy_tolerance", "min_stability_margin",
-                  "energy_samples", "order", "refinements"})
+                  "energy_samples", "order", "refinements", "max_work"})
     defaults = Numerics()
     numerics = Numerics(
         safety=in_range(nk.get("safety", defaults.safety), "numerics.safety", 1.0, 1e9, "-",
@@ -478,6 +491,9 @@ def _numerics(raw: dict) -> Numerics:
         order=integer(nk.get("order", defaults.order), "numerics.order", 2, 4),
         refinements=integer(nk.get("refinements", defaults.refinements),
                             "numerics.refinements", 0, 10),
+        # the work bound [body-steps]: a user who means a long run raises it
+        max_work=in_range(nk.get("max_work", defaults.max_work), "numerics.max_work", 1.0,
+                          MAX_WORK_LIMIT, "body-steps"),
     )
     if numerics.order == 3:
         raise SceneError("numerics.order", "must be 2 (velocity Verlet) or 4 (triple jump), "
