@@ -170,6 +170,27 @@ class Case:
     name: str = "scene.yaml"
 
 
+# Scenes that `granular check` once passed (exit 0) and `granular run` refused (exit 3):
+# check now applies the same bounds with the same one-line message
+# (test_check_and_run_refuse_alike); name -> (scene text, a piece of the message)
+_REC_ALL = ("record:\n  particles:\n  - 4\n  contacts:\n  - 4\n  series:\n  - velocity\n",
+            "record:\n  particles: all\n  contacts: all\n"
+            "  series: [contact_force, velocity, displacement]\n")
+BOUNDS: dict[str, tuple[str, str]] = {
+    "dt 1e-300": (_mod(("numerics",), {"dt": 1e-300}), "needs 1e+297 steps"),
+    "particle mass 1e-30 kg": (_mod(P0 + ("mass",), 1e-30), "numerics.max_steps"),
+    "dashpot 1e15": (_mod(("damping",), {"dashpot": 1e15}), "numerics.max_steps"),
+    "duration 1e3 s": (_mod(("duration",), 1e3), "numerics.max_steps"),
+    "near-vertical tabulated law": (
+        _mod(P0 + ("contact",), {"law": "tabulated", "approach": [0.0, 1e-12],
+                                 "force": [0.0, 1e6]}), "numerics.max_steps"),
+    "10^5 particles, record all": (_mod(P0 + ("count",), 100_000).replace(*_REC_ALL),
+                                   "numerics.max_record_bytes"),
+    "10^5 particles for 1 s": (
+        _mod(P0 + ("count",), 100_000).replace("duration: 0.0002", "duration: 1.0"),
+        "numerics.max_work"),
+}
+
 BIG_INT = "9" * 5000
 CASES: dict[str, Case] = {
     # resource bounds, before anything is interpreted
@@ -245,6 +266,22 @@ CASES: dict[str, Case] = {
                                          "precompression", cmd="check", heavy=True),
     "velocity 1e150": Case(_mod(("striker", "velocity"), 1e150), 2, "striker.velocity",
                            heavy=True),
+    # a key given twice (the loader refuses duplicates: granular.base.safety)
+    "duration given twice": Case(_with(GOOD_TEXT, "duration: 1.0e-3"), 2,
+                                 "the key 'duration' is given twice"),
+    "duration given twice (check)": Case(_with(GOOD_TEXT, "duration: 1.0e-3"), 2,
+                                         "the key 'duration' is given twice", cmd="check"),
+    # a law that holds no load: the bodies would pass through each other
+    "tabulated law of zero forces": Case(
+        _mod(P0 + ("contact",), {"law": "tabulated", "approach": [0.0, 1e-3],
+                                 "force": [0.0, 0.0]}), 2,
+        "particles[0].contact.force: must rise above 0 N", heavy=True),
+    # bodies passing through each other: refused after the run (exit 3)
+    "velocity 1e4 m/s: centres pass each other": Case(
+        _mod(("striker", "velocity"), 1.0e4), 3, "passed through each other", heavy=True),
+    # check applies every bound run applies, with the same message (BOUNDS)
+    **{f"{what} ({cmd})": Case(text, 3, says, cmd=cmd, heavy=True)
+       for what, (text, says) in BOUNDS.items() for cmd in ("check", "run")},
     # the scene path itself
     "scene is a directory": Case(None, 2, "is a directory", args=(".",)),
     "scene does not exist": Case(None, 2, "file not found", args=("missing.yaml",)),
@@ -394,12 +431,119 @@ def test_control_characters_are_escaped(outcomes):
     assert "\\u202e" in line
 
 
+@pytest.mark.parametrize("what", list(BOUNDS))
+def test_check_and_run_refuse_alike(outcomes, what):
+    """``granular check`` said OK (exit 0, a 301-digit step count for dt 1e-300) where
+    ``granular run`` refused: now both refuse, with exit 3 and the same line."""
+    check = _promises(outcomes[f"{what} (check)"], 3, BOUNDS[what][1], True)
+    run = _promises(outcomes[f"{what} (run)"], 3, BOUNDS[what][1], True)
+    assert check == run
+    assert len(check) < 400 and not any(len(w) > 12 for w in check.split())
+
+
 def test_bombs_fail_fast_and_small(outcomes):
     for name in ("billion laughs in name (706 bytes)", "alias bomb, 582 bytes",
                  "nesting 5000 deep"):
         r = outcomes[name][0]
         assert r.seconds < 3.0 and r.max_rss_mb < 60.0, (name, r.seconds, r.max_rss_mb)
     assert len(CASES["billion laughs in name (706 bytes)"].content) < 1000
+
+
+# ------------------------------------------------------------- runs that say what they saw
+_PISTON = {k: v for k, v in GOOD.items() if k != "striker"}
+#: runs that succeed (exit 0, the dataset written) but whose checks did not see a good
+#: run: name -> (scene, a piece of the warning line, a piece of the result line,
+#: the dataset attributes that record it)
+WARNED: dict[str, tuple[dict, str, str, dict]] = {
+    # Hertz at 300 m/s: 9 % of the diameter, a/R near 0.3 (the law holds to a/R = 0.1)
+    "velocity 300 m/s: beyond Hertz's small contact": (
+        {**GOOD, "striker": {**GOOD["striker"], "velocity": 300.0}},
+        "link(s) beyond the range their law holds for; worst link",
+        "energy error", {"links_beyond_validity": 9, "checks_note": ""}),
+    "striker moving away": (
+        {**GOOD, "striker": {**GOOD["striker"], "velocity": -0.3}},
+        "warning: no contact formed", "checks saw nothing (no contact formed)",
+        {"links_closed": 0, "checks_note": "no contact formed"}),
+    "piston pulling away": (
+        {**_PISTON, "piston": {"velocity": -0.3}},
+        "warning: no contact formed", "checks saw nothing (no contact formed)",
+        {"links_closed": 0, "checks_note": "no contact formed"}),
+    "on-site damping 1e15 /s": (
+        {**GOOD, "damping": {"onsite": 1e15}},
+        "warning: no contact formed", "checks saw nothing (no contact formed)",
+        {"links_closed": 0, "checks_note": "no contact formed"}),
+}
+
+
+@pytest.fixture(scope="module")
+def warned(tmp_path_factory) -> dict[str, tuple[Result, Path]]:
+    root = tmp_path_factory.mktemp("warned")
+
+    def go(item):
+        i, (name, (scene, _, _, _)) = item
+        folder = root / f"w{i}"
+        folder.mkdir()
+        (folder / "scene.yaml").write_text(yaml.safe_dump(scene, sort_keys=False))
+        (folder / "out.nc").write_bytes(PREVIOUS)
+        return name, (cli("run", "scene.yaml", "-o", "out.nc", cwd=folder,
+                          timeout=HEAVY_S * 2), folder)
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return dict(pool.map(go, enumerate(WARNED.items())))
+
+
+@pytest.mark.parametrize("name", list(WARNED))
+def test_runs_say_what_their_checks_saw(warned, name):
+    """Exit 0, the dataset written, and one warning line that says the laws were left
+    behind or that the energy error and margin measured nothing (they used to read
+    "energy error 0.0e+00, stability margin inf", a perfect run)."""
+    import xarray as xr
+
+    _, warning, result, recorded = WARNED[name]
+    r, folder = warned[name]
+    assert r.rc == 0, r.stderr
+    line = one_line(r)
+    assert line.startswith("granular: warning: ") and warning in line, line
+    out = r.stdout.splitlines()
+    assert len(out) == 1 and result in out[0], r.stdout
+    assert "stability margin inf" not in r.stdout
+    assert r.seconds < HEAVY_S and r.max_rss_mb < HEAVY_MB, (r.seconds, r.max_rss_mb)
+    with xr.open_dataset(folder / "out.nc") as ds:
+        for key, want in recorded.items():
+            assert ds.attrs[key] == want, (key, ds.attrs[key])
+        if recorded.get("links_beyond_validity"):
+            # the worst contact went 10x beyond a/R = 0.1, short of the centres meeting
+            assert 10.0 < ds.attrs["validity_ratio_max"] < 100.0
+            assert float((ds.max_overlap / ds.spacing).max()) < 1.0
+    assert sorted(p.name for p in folder.iterdir()) == ["out.nc", "scene.yaml"]
+
+
+def test_a_million_particles_for_a_second_is_refused_before_any_work(tmp_path):
+    """Issue 25's case: 10^6 particles, duration 1 s. check printed 19918382 steps and
+    exited 0; run started on 3.5 days of work. Both now refuse in one line, naming the
+    work in body-steps, the estimated time and numerics.max_work; raising it in the
+    scene makes check pass (and print the estimate)."""
+    scene = {**GOOD, "particles": [{**GOOD["particles"][0], "count": 10**6}],
+             "duration": 1.0}
+    (tmp_path / "big.yaml").write_text(yaml.safe_dump(scene))
+    (tmp_path / "out.nc").write_bytes(PREVIOUS)
+    lines = []
+    for args in (("check", "big.yaml"), ("run", "big.yaml", "-o", "out.nc")):
+        r = cli(*args, cwd=tmp_path, timeout=300)
+        assert r.rc == 3, r.stderr
+        lines.append(one_line(r))
+        # building 10^6 particles in Python dominates; measured 37 s and 590 MB at a
+        # load average of 16 on the 2-core machine
+        assert r.seconds < 150 and r.max_rss_mb < 1500, (r.seconds, r.max_rss_mb)
+    assert lines[0] == lines[1]
+    assert "the run is 1.99e+13 body-steps (1.99e+07 steps of 1e+06 bodies" in lines[0]
+    assert "days" in lines[0] and "numerics.max_work 2.5e+11" in lines[0]
+    assert (tmp_path / "out.nc").read_bytes() == PREVIOUS
+    scene["numerics"] = {"max_work": 1e14}
+    (tmp_path / "big.yaml").write_text(yaml.safe_dump(scene))
+    r = cli("check", "big.yaml", cwd=tmp_path, timeout=300)
+    assert r.rc == 0, r.stderr
+    assert "1.99e+07 steps, 1.99e+13 body-steps, estimated 3.5 days" in r.stdout, r.stdout
 
 
 # ----------------------------------------------------------------------------- good paths

@@ -359,3 +359,188 @@ def test_out_of_range_indices_are_named(chapter, path, value, key, allowed):
         CHAPTERS[chapter].check_config(cfg)
     # the key within the chapter's block (the workflow names the chapter in front)
     assert f"{chapter}.{exc.value.key}" == key and allowed in exc.value.message
+
+
+def test_progress_lines_on_a_pipe_at_a_fixed_interval():
+    """Not a terminal (a log file, a pipe, a batch system): full lines, the first
+    PROGRESS_LINE_SECONDS after the start, then one per interval; nothing to erase."""
+    from granular.cli import PROGRESS_LINE_SECONDS
+
+    pipe = io.StringIO()
+    p, clock = _progress(pipe)
+    clock.t += PROGRESS_LINE_SECONDS - 1.0
+    p(100, 20_000_000)
+    assert pipe.getvalue() == ""
+    clock.t += 2.0
+    p(1_000_000, 20_000_000)
+    clock.t += 1.0
+    p(1_100_000, 20_000_000)  # within the interval: no line
+    clock.t += PROGRESS_LINE_SECONDS
+    p(2_000_000, 20_000_000)
+    p.close()
+    lines = pipe.getvalue().splitlines()
+    assert lines == ["granular: 1e+06/2e+07 steps (5 %), ETA 9.5 min",
+                     "granular: 2e+06/2e+07 steps (10 %), ETA 9.6 min"], lines
+    assert "\r" not in pipe.getvalue() and "\x1b" not in pipe.getvalue()
+
+
+# ----------------------------------------------------------------------------- run bounds
+def _chain(n: int = 8, v: float = 0.3, **extra):
+    from granular import load_materials, sphere_chain
+
+    return sphere_chain(load_materials()["steel_t2"], n, 0.01, v, wall=True, **extra)
+
+
+def test_run_bounds_refuse_before_the_run_with_the_checks_message():
+    from granular.base.errors import RunRefused
+    from granular.core.settings import Numerics, Record
+    from granular.numerics.integrate import choose_dt, run, run_bounds
+
+    s = _chain(1000)
+    rec = Record(links=(), bodies=(), fields=())
+    num = Numerics(max_work=1e6)
+    dt, _ = choose_dt(s, 1e-3, num)
+    with pytest.raises(RunRefused) as via_bounds:
+        run_bounds(s, 1e-3, rec, num, dt)
+    with pytest.raises(RunRefused) as via_run:
+        run(s, 1e-3, rec, num)
+    assert str(via_bounds.value) == str(via_run.value)
+    msg = str(via_bounds.value)
+    assert "body-steps (1.99e+04 steps of 1e+03 bodies" in msg and "max_work 1e+06" in msg
+    b = run_bounds(s, 1e-3, rec, Numerics(), dt)
+    assert b.nsteps == 19919 and b.work == 19919 * 1002 and b.record_bytes == 8.0 * 19920
+
+
+def test_a_scene_raises_max_work():
+    from granular.base.errors import SceneError
+    from granular.core.settings import MAX_WORK
+    from granular.scene.build import build_scene
+
+    base = {"particles": [{"shape": "sphere", "material": "steel_t2", "diameter": 0.02,
+                           "count": 2}],
+            "striker": {"shape": "sphere", "material": "steel_t2", "diameter": 0.02,
+                        "velocity": 0.3}, "duration": 1e-4}
+    assert build_scene(base).numerics.max_work == MAX_WORK
+    assert build_scene({**base, "numerics": {"max_work": 1e13}}).numerics.max_work == 1e13
+    with pytest.raises(SceneError, match=r"numerics.max_work: must be in \[1.0, 1e\+18\]"):
+        build_scene({**base, "numerics": {"max_work": 0}})
+    # the bound refuses a run, it does not change one: the scene's hash ignores it
+    assert build_scene(base).hash == build_scene(
+        {**base, "numerics": {"max_work": 1e13}}).hash
+
+
+def test_chunk_boundaries_do_not_move_a_number(monkeypatch):
+    """Chunks are sized by wall time (and now by work), so their boundaries must not
+    change the integration: single-step chunks against the default, bitwise."""
+    import numpy as np
+
+    from granular.core.settings import Record
+    from granular.numerics import integrate
+
+    s = _chain(30, dashpot=np.full(31, 0.5))
+    rec = Record(links=(5, 30), bodies=(3, 20), fields=("contact_force", "velocity"))
+    a = integrate.run(s, 2e-4, rec)
+    monkeypatch.setattr(integrate, "_FIRST_CHUNK_WORK", 1)
+    monkeypatch.setattr(integrate, "CHUNK_SECONDS", 1e-12)
+    b = integrate.run(s, 2e-4, rec)
+    assert a.nsteps == b.nsteps > 1000
+    for name in ("contact_force", "velocity", "peak_force", "peak_force_time", "energy",
+                 "u", "v", "dmax"):
+        assert getattr(a, name).tobytes() == getattr(b, name).tobytes(), name
+
+
+# ----------------------------------------------------------------------------- validity
+def test_validity_limits_of_each_kind():
+    import math
+
+    import numpy as np
+
+    from granular.laws import registry
+    from granular.laws.contact import tabulated
+    from granular.numerics.integrate import validity_limits
+
+    s = _chain(4)
+    lim = validity_limits(s, s.links())
+    # Hertz: a/R = 0.1 is an approach of 1 % of the centre distance at touch
+    assert np.allclose(lim, 0.01 * s.spacing, rtol=1e-15)
+    assert registry.by_name("hertz").valid_strain == 0.01
+    assert registry.by_name("power").valid_strain == 0.1
+    assert registry.by_name("bond").valid_strain == 0.1
+    assert math.isinf(registry.by_name("tabulated").valid_strain)
+    assert math.isinf(registry.by_name("lantern").valid_strain)
+    for k in registry.kinds():
+        assert k.validity, k.name  # every kind says where it holds and why
+    # a tabulated law: its calibrated range, whatever the size
+    t = s.with_laws([tabulated([0.0, 2e-5, 5e-5], [0.0, 10.0, 40.0])] * s.n_links)
+    assert np.all(validity_limits(t, t.links()) == 5e-5)
+    # a length scale of the system's own replaces the spacing
+    t2 = type(s)(**{**{f: getattr(s, f) for f in ("mass", "u0", "v0", "left", "right",
+                                                  "gap", "spacing", "kind", "P", "S0")},
+                   "length_scale": np.full(s.n_links, 1e-3)})
+    assert np.allclose(validity_limits(t2, t2.links()), 1e-5, rtol=1e-15)
+
+
+def test_beyond_the_law_warns_and_records_a_pass_through_is_refused(caplog):
+    import logging
+
+    import numpy as np
+
+    from granular.base.errors import RunRefused
+    from granular.core.settings import Record
+    from granular.io.dataset import to_dataset
+    from granular.numerics.integrate import run
+
+    rec = Record(links=None, bodies=(), fields=())
+    ok = run(_chain(8, 0.3), 2e-4, rec)
+    assert ok.beyond_validity.size == 0 and 0.0 < ok.validity_ratio < 0.1
+    with caplog.at_level(logging.WARNING, logger="granular.run"):
+        hot = run(_chain(8, 300.0), 2e-4, rec)
+    assert hot.beyond_validity.size == hot.system.n_links
+    assert 10.0 < hot.validity_ratio < 100.0
+    [msg] = [r.getMessage() for r in caplog.records]
+    assert msg.startswith(f"{hot.system.n_links} link(s) beyond the range their law holds")
+    assert "a/R = 0.1" in msg
+    ds = to_dataset(hot)
+    assert ds.attrs["links_beyond_validity"] == hot.system.n_links
+    assert ds.attrs["validity_ratio_max"] == hot.validity_ratio
+    assert ds.attrs["links_beyond_calibrated_range"] == 0  # the tabulated count, as before
+    with pytest.raises(RunRefused, match=r"passed through each other: its approach "
+                                         r"reached .* % of the link's size"):
+        run(_chain(8, 1.0e4), 2e-4, rec)
+    # a run with check=False still returns (only tests of the checks turn it off)
+    wild = run(_chain(8, 1.0e4), 2e-4, rec, check=False)
+    assert np.max(wild.dmax / wild.system.link_size) >= 1.0
+
+
+def test_a_zero_stiffness_law_under_load_is_refused():
+    """A tabulated law of zero force everywhere (refused in scene files; here built in
+    Python) lets the striker pass through the particles: refused after the run."""
+    from granular.base.errors import RunRefused
+    from granular.core.settings import Record
+    from granular.laws.contact import tabulated
+    from granular.numerics.integrate import run
+
+    s = _chain(4)
+    z = s.with_laws([tabulated([0.0, 1e-3], [0.0, 0.0])] * s.n_links)
+    with pytest.raises(RunRefused, match="passed through each other"):
+        run(z, 2e-3, Record(links=None, bodies=(), fields=()))
+
+
+@pytest.mark.parametrize("case", ["striker away", "onsite 1e15"])
+def test_checks_that_saw_nothing_say_so(case):
+    import numpy as np
+
+    from granular.core.settings import Record
+    from granular.io.dataset import to_dataset
+    from granular.numerics.integrate import run
+
+    if case == "striker away":
+        s = _chain(4, -0.3)
+    else:
+        s = _chain(4, 0.3, onsite_rate=np.full(6, 1e15))
+    res = run(s, 2e-4, Record(links=None, bodies=(), fields=()))
+    assert res.energy_error == 0.0 and res.stability_margin == float("inf")
+    assert res.links_closed == 0 and res.nothing_tested == "no contact formed"
+    assert to_dataset(res).attrs["checks_note"] == "no contact formed"
+    assert run(_chain(4), 2e-4, Record(links=None, bodies=(), fields=())
+               ).nothing_tested is None

@@ -520,7 +520,7 @@ def refuse_pass_through(res: RunResult,
         raise RunRefused(
             f"the bodies of {_link_names(s, np.array([w]), member_l, member_names)} passed "
             f"through each other: its approach reached {dmax[w]:.3g} m, "
-            f"{100 * dmax[w] / s.link_size[w]:.0f} % of their size {s.link_size[w]:.3g} m "
+            f"{100 * dmax[w] / s.link_size[w]:.0f} % of the link's size {s.link_size[w]:.3g} m "
             f"({through.size} link(s) in all); its {kind} law holds to "
             f"{res.validity_limit[w]:.3g} m. The impact is far beyond what the contact "
             "laws describe: lower the striker or piston velocity, or give a stiffer law")
