@@ -83,7 +83,8 @@ def written(tmp_path_factory) -> dict[str, Path]:
         v, {"units": "m s-1", "long_name": "striker velocity"})}), folder / "batch.nc",
         isolate=False)
     cfg = yaml.safe_load((REPO / "config" / "ch1.yaml").read_text())["ch1"]
-    files["study"] = write_netcdf(ch1.solitary(cfg), folder / "solitary.nc", isolate=False)
+    files["study"] = write_netcdf(ch1.solitary(cfg["solitary"]), folder / "solitary.nc",
+                                  isolate=False)
     return files
 
 

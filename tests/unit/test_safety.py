@@ -379,8 +379,9 @@ def test_progress_lines_on_a_pipe_at_a_fixed_interval():
     p(2_000_000, 20_000_000)
     p.close()
     lines = pipe.getvalue().splitlines()
-    assert lines == ["granular: 1e+06/2e+07 steps (5 %), ETA 9.5 min",
-                     "granular: 2e+06/2e+07 steps (10 %), ETA 9.6 min"], lines
+    # ETA = elapsed (1 - f) / f: 31 s x 19 = 589 s, then 62 s x 9 = 558 s
+    assert lines == ["granular: 1e+06/2e+07 steps (5 %), ETA 9.8 min",
+                     "granular: 2e+06/2e+07 steps (10 %), ETA 9.3 min"], lines
     assert "\r" not in pipe.getvalue() and "\x1b" not in pipe.getvalue()
 
 
@@ -522,8 +523,9 @@ def test_a_zero_stiffness_law_under_load_is_refused():
 
     s = _chain(4)
     z = s.with_laws([tabulated([0.0, 1e-3], [0.0, 0.0])] * s.n_links)
-    with pytest.raises(RunRefused, match="passed through each other"):
-        run(z, 2e-3, Record(links=None, bodies=(), fields=()))
+    # 0.2 s: the striker (0.3 m/s) travels 3 diameters through particle 1
+    with pytest.raises(RunRefused, match=r"link 0 \(b0-b1\) passed through each other"):
+        run(z, 0.2, Record(links=None, bodies=(), fields=()))
 
 
 @pytest.mark.parametrize("case", ["striker away", "onsite 1e15"])
