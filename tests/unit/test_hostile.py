@@ -14,6 +14,7 @@ module takes well under a minute.
 from __future__ import annotations
 
 import os
+import re
 import signal
 import stat
 import subprocess
@@ -395,7 +396,21 @@ def outcomes(tmp_path_factory) -> dict[str, tuple[Result, dict, dict, Path]]:
         return name, (r, before, _snapshot(folder), folder)
 
     with ThreadPoolExecutor(max_workers=3) as pool:
-        return dict(pool.map(go, jobs.items()))
+        out = dict(pool.map(go, jobs.items()))
+    _table(out)
+    return out
+
+
+def _table(out: dict) -> None:
+    """Every case's exit status, time, memory and line, for review (not asserted here):
+    test-artifacts/hostile_cases.md."""
+    rows = ["| case | exit | s | MB | stderr |", "|---|---|---|---|---|"]
+    for name, (r, *_rest) in out.items():
+        first = (r.stderr.splitlines() or [""])[0].replace("|", "\\|")[:160]
+        rows.append(f"| {name} | {r.rc} | {r.seconds:.1f} | {r.max_rss_mb:.0f} | {first} |")
+    art = REPO / "test-artifacts"
+    art.mkdir(exist_ok=True)
+    (art / "hostile_cases.md").write_text("\n".join(rows) + "\n")
 
 
 def _promises(res: tuple[Result, dict, dict, Path], code: int, says: str, heavy: bool) -> str:
@@ -438,7 +453,8 @@ def test_check_and_run_refuse_alike(outcomes, what):
     check = _promises(outcomes[f"{what} (check)"], 3, BOUNDS[what][1], True)
     run = _promises(outcomes[f"{what} (run)"], 3, BOUNDS[what][1], True)
     assert check == run
-    assert len(check) < 400 and not any(len(w) > 12 for w in check.split())
+    # counts in short form: never a 301-digit number
+    assert len(check) < 400 and re.search(r"\d{8,}", check) is None, check
 
 
 def test_bombs_fail_fast_and_small(outcomes):
