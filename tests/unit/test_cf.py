@@ -96,7 +96,7 @@ def test_written_datasets_pass_the_cf_checker(written, kind):
 
 def test_the_written_file_keeps_every_value_and_names_its_conventions(written):
     """What CF asked for changed the file's encoding, not a value: coordinates read back
-    equal (the index coordinates as 8-bit integers), data variables bitwise."""
+    equal (the index coordinates as 32-bit integers), data variables bitwise."""
     import xarray as xr
 
     from granular import Record, run
@@ -111,7 +111,7 @@ def test_the_written_file_keeps_every_value_and_names_its_conventions(written):
         for name in mem.data_vars:
             assert disk[name].values.tobytes() == mem[name].values.tobytes(), name
         for name in ("contact", "particle"):
-            assert disk[name].dtype == np.int8
+            assert disk[name].dtype == np.int32
             assert disk[name].values.tolist() == mem[name].values.tolist()
         assert "_FillValue" not in disk["time"].encoding or \
             disk["time"].encoding["_FillValue"] is None

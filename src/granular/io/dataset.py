@@ -273,9 +273,6 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, isolate: bool | None = None,
                           ) from None
 
 
-#: integer types CF 1.8 knows (section 2.2); a wider one is written as the narrowest
-#: of these that holds its values
-_CF_INTS = (np.int8, np.int16, np.int32)
 
 
 def cf_encoded(ds: xr.Dataset) -> xr.Dataset:
@@ -284,9 +281,12 @@ def cf_encoded(ds: xr.Dataset) -> xr.Dataset:
     The values are not touched: a shallow copy gains ``Conventions`` (when it has none)
     and a line of ``history`` (appended to any it has), and the encoding of its
     variables (any they had is kept) writes coordinate variables without
-    ``_FillValue`` (CF 2.5.1: a coordinate has no missing values) and 64-bit and
-    unsigned integers, which CF 1.8 does not list (2.2), as the narrowest signed type
-    that holds them (read back with the same values).
+    ``_FillValue`` (CF 2.5.1: a coordinate has no missing values) and integer
+    coordinates (indices: ``contact``, ``particle``, ``member``) of 64 bits, which CF 1.8
+    does not list (2.2), as 32-bit integers when their values fit (read back equal; 32
+    bits, not fewer, so that arithmetic on an index does not wrap). Data variables keep
+    their type, so that every number a reader gets is the same, bit for bit: an int64
+    data variable is the one thing left for the module that makes it to change.
 
     Returns
     -------
@@ -300,18 +300,16 @@ def cf_encoded(ds: xr.Dataset) -> xr.Dataset:
     line = f"{stamp} written by granular-chains {__version__}"
     old = str(out.attrs.get("history", "")).strip()
     out.attrs["history"] = f"{old}\n{line}" if old else line
-    cf_ints = [np.dtype(t) for t in _CF_INTS]
+    i32 = np.iinfo(np.int32)
     for name, var in out.variables.items():
         if name in out.dims and var.dims == (name,):
             var.encoding["_FillValue"] = None
-        dt = np.dtype(var.encoding.get("dtype", var.dtype))
-        if np.issubdtype(dt, np.integer) and dt not in cf_ints and var.dtype.kind in "iu":
-            vals = var.values
-            lo, hi = (int(vals.min()), int(vals.max())) if vals.size else (0, 0)
-            for t in cf_ints:
-                if np.iinfo(t).min <= lo and hi <= np.iinfo(t).max:
-                    var.encoding["dtype"] = t
-                    break
+        if name not in out.coords or var.dtype.kind not in "iu" or var.dtype.itemsize < 8 \
+                and var.dtype.kind == "i":
+            continue
+        vals = var.values
+        if not vals.size or (i32.min <= int(vals.min()) and int(vals.max()) <= i32.max):
+            var.encoding["dtype"] = np.dtype(np.int32)
     return out
 
 
