@@ -178,13 +178,14 @@ _REC_ALL = ("record:\n  particles:\n  - 4\n  contacts:\n  - 4\n  series:\n  - ve
             "record:\n  particles: all\n  contacts: all\n"
             "  series: [contact_force, velocity, displacement]\n")
 BOUNDS: dict[str, tuple[str, str]] = {
-    "dt 1e-300": (_mod(("numerics",), {"dt": 1e-300}), "needs 1e+297 steps"),
+    "dt 1e-300": (_mod(("numerics",), {"dt": 1e-300}), "needs 2e+296 steps"),
     "particle mass 1e-30 kg": (_mod(P0 + ("mass",), 1e-30), "numerics.max_steps"),
     "dashpot 1e15": (_mod(("damping",), {"dashpot": 1e15}), "numerics.max_steps"),
     "duration 1e3 s": (_mod(("duration",), 1e3), "numerics.max_steps"),
     "near-vertical tabulated law": (
+        # 4.4e8 steps of 4.6e-13 s, each one recorded (the GOOD scene records every step)
         _mod(P0 + ("contact",), {"law": "tabulated", "approach": [0.0, 1e-12],
-                                 "force": [0.0, 1e6]}), "numerics.max_steps"),
+                                 "force": [0.0, 1e6]}), "numerics.max_record_bytes"),
     "10^5 particles, record all": (_mod(P0 + ("count",), 100_000).replace(*_REC_ALL),
                                    "numerics.max_record_bytes"),
     "10^5 particles for 1 s": (
