@@ -3,10 +3,12 @@
 Runs plain Hertz chains of steel spheres (a striker, N spheres, a rigid wall; velocity
 Verlet, the default step, nothing recorded but the maxima) of several sizes for a few
 hundred steps each, ``--rounds`` times, and reports the kernel time per body-step
-(``RunResult.wall_time / (nsteps * n_bodies)``): median and spread per size, the median
-over the sizes from 10^4 up (the chains whose runs take long enough to need an
-estimate), and the machine's load average while it ran. The constant kept in
-``granular.core.settings.BODY_STEP_SECONDS`` is that median, rounded.
+(``RunResult.wall_time / (nsteps * n_bodies)``): median and spread per size, and the
+machine's load average while it ran. The cost per body-step is lowest for chains of
+10^3-10^4 bodies (their arrays stay in the caches) and highest at 10^6, where the
+kernel waits on memory; the constant kept in ``granular.core.settings.
+BODY_STEP_SECONDS`` is the 10^6 median, rounded: the largest runs are the ones an
+estimate is for, and for smaller chains it errs long.
 
 Usage: ``python benchmarks/bench_work.py [--rounds 5] [--out benchmarks/work.md]``.
 """
@@ -54,7 +56,6 @@ def main() -> None:
         rows.append((n, statistics.median(vals), min(vals), max(vals)))
         print(f"N = {n}: {statistics.median(vals) * 1e9:.2f} ns per body-step", flush=True)
     load1 = os.getloadavg()
-    big = [r[1] for r in rows if r[0] >= 10_000]
     from granular.core.settings import BODY_STEP_SECONDS
 
     lines = [
@@ -75,9 +76,10 @@ def main() -> None:
               for n, m, lo, hi in rows]
     lines += [
         "",
-        f"Median over N >= 10^4: **{statistics.median(big) * 1e9:.2f} ns**. Kept in "
-        f"`granular.core.settings.BODY_STEP_SECONDS`: {BODY_STEP_SECONDS * 1e9:.3g} ns "
-        "(the estimate of `granular check` and of the `numerics.max_work` message).",
+        f"N = 10^6: **{rows[-1][1] * 1e9:.2f} ns**. Kept in "
+        f"`granular.core.settings.BODY_STEP_SECONDS`: {BODY_STEP_SECONDS * 1e9:.3g} ns, the "
+        "10^6 median rounded (the estimate of `granular check` and of the "
+        "`numerics.max_work` message; it errs long for smaller chains).",
         "",
     ]
     a.out.write_text("\n".join(lines))

@@ -537,7 +537,7 @@ def test_runs_say_what_their_checks_saw(warned, name):
 
 def test_a_million_particles_for_a_second_is_refused_before_any_work(tmp_path):
     """Issue 25's case: 10^6 particles, duration 1 s. check printed 19918382 steps and
-    exited 0; run started on 3.5 days of work. Both now refuse in one line, naming the
+    exited 0; run started on days of work. Both now refuse in one line, naming the
     work in body-steps, the estimated time and numerics.max_work; raising it in the
     scene makes check pass (and print the estimate)."""
     scene = {**GOOD, "particles": [{**GOOD["particles"][0], "count": 10**6}],
@@ -560,7 +560,7 @@ def test_a_million_particles_for_a_second_is_refused_before_any_work(tmp_path):
     (tmp_path / "big.yaml").write_text(yaml.safe_dump(scene))
     r = cli("check", "big.yaml", cwd=tmp_path, timeout=300)
     assert r.rc == 0, r.stderr
-    assert "1.99e+07 steps, 1.99e+13 body-steps, estimated 3.5 days" in r.stdout, r.stdout
+    assert "1.99e+07 steps, 1.99e+13 body-steps, estimated 4.6 days" in r.stdout, r.stdout
 
 
 # ----------------------------------------------------------------------------- good paths

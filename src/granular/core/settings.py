@@ -11,14 +11,15 @@ import numpy as np
 __all__ = ["Numerics", "Record", "BODY_STEP_SECONDS", "MAX_WORK"]
 
 #: Kernel time of one body and one step [s] as measured on the project's 2-core virtual
-#: machine (``benchmarks/bench_work.py``, report ``benchmarks/work.md``): the median
-#: over plain Hertz chains of 10^4 to 10^6 spheres (velocity Verlet, one core). Used
-#: only to estimate wall times (``granular check``, the work bound's message); it is a
-#: measurement of one machine, not a promise: small chains, batches and optional terms
-#: cost more per body and step, and a loaded machine takes longer.
-BODY_STEP_SECONDS = 1.5e-8
+#: machine (``benchmarks/bench_work.py``, report ``benchmarks/work.md``): the median on
+#: a plain Hertz chain of 10^6 spheres (velocity Verlet, one core), rounded. Used only
+#: to estimate wall times (``granular check``, the work bound's message); a measurement
+#: of one machine, not a promise: chains of 10^3-10^5 bodies measured 3-6 ns (the
+#: estimate errs long there), tiny chains and optional terms cost more per body, and a
+#: loaded machine takes longer.
+BODY_STEP_SECONDS = 2.0e-8
 
-#: Default bound of a run's work [body-steps] (``Numerics.max_work``): about an hour
+#: Default bound of a run's work [body-steps] (``Numerics.max_work``): about 1.4 hours
 #: at :data:`BODY_STEP_SECONDS`.
 MAX_WORK = 2.5e11
 
@@ -60,7 +61,7 @@ class Numerics:
     max_work : float
         A run whose steps times bodies (its work, in body-steps) exceed this is refused
         before it starts; a scene raises it with ``numerics.max_work`` (default
-        :data:`MAX_WORK`, about an hour at the measured :data:`BODY_STEP_SECONDS`).
+        :data:`MAX_WORK`, about 1.4 hours at the measured :data:`BODY_STEP_SECONDS`).
     """
 
     safety: float = 400.0
