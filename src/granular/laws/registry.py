@@ -18,14 +18,24 @@ import inspect
 from typing import Any
 
 from granular.laws.base import _KINDS, FUNCTIONS, Law, LawKind, code, kind_of, kinds
-from granular.laws.kinds import bond, elastoplastic, hertz, lantern, palmgren, power, tabulated
+from granular.laws.kinds import (
+    bond,
+    elastoplastic,
+    hertz,
+    lantern,
+    palmgren,
+    power,
+    series,
+    tabulated,
+)
 
 __all__ = ["LawKind", "Law", "BUILTIN", "register", "freeze", "kinds", "code", "kind_of",
            "by_name", "scene_kinds", "fingerprint", "FUNCTIONS"]
 
 #: The built-in kinds in code order (0, 1, ...).
 BUILTIN: tuple[LawKind, ...] = (power.KIND, hertz.KIND, palmgren.KIND, bond.KIND,
-                                tabulated.KIND, elastoplastic.KIND, lantern.KIND)
+                                tabulated.KIND, elastoplastic.KIND, lantern.KIND,
+                                series.KIND)
 
 _FROZEN = [False]
 
