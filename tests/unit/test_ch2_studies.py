@@ -97,3 +97,22 @@ def test_table1_from_config(tmp_path):
     df = F.table1(rows, tmp_path / "t1")
     assert df["a = l (mm)"].iloc[0] == pytest.approx(19.05)
     assert (tmp_path / "t1.md").is_file() and (tmp_path / "t1.csv").is_file()
+
+
+def test_the_two_readings_of_the_first_peak():
+    """A hump with a shoulder above the threshold: its maximum is the second peak, its
+    first local maximum the first; a single-peaked hump gives both the same."""
+    from granular.measures.humps import reading
+
+    t = np.linspace(0, 1, 4001)
+    two = 0.8 * np.exp(-((t - 0.30) / 0.03) ** 2) + 1.0 * np.exp(-((t - 0.38) / 0.03) ** 2)
+    h = first_hump(t, two, 0.2)
+    assert h.t_first_max < h.t_peak
+    assert h.first_max < h.peak
+    assert reading(h, "hump_max") == (h.t_peak, h.peak)
+    assert reading(h, "first_max") == (h.t_first_max, h.first_max)
+    one = np.exp(-((t - 0.3) / 0.03) ** 2)
+    g = first_hump(t, one, 0.2)
+    assert (g.t_first_max, g.first_max) == (g.t_peak, g.peak)
+    with pytest.raises(ValueError, match="reading"):
+        reading(g, "largest")

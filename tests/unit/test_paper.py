@@ -32,3 +32,22 @@ def test_a_second_route_gets_its_own_row_below_the_default_one(tmp_path):
 def test_a_route_of_an_unknown_id_is_refused():
     with pytest.raises(KeyError, match="ch9.x@mechanics"):
         paper_vs_pipeline(PAPER, {"ch9.x@mechanics": {"value": 1.0}})
+
+
+def test_route_counts_compare_a_route_with_the_default_on_the_same_ids(tmp_path):
+    from granular.io.paper import DEFAULT_ROUTE, route_changes, route_counts
+
+    paper = [{"chapter": "ch4", "id": f"ch4.x{k}", "quantity": "q", "source": "fe",
+              "value": 1.0} for k in range(3)]
+    pipe = {"ch4.x0": {"value": 1.01}, "ch4.x1": {"value": 1.5}, "ch4.x2": {"value": 1.05},
+            "ch4.x1@first_max": {"value": 1.08}, "ch4.x2@first_max": {"value": 1.05}}
+    df = paper_vs_pipeline(paper, pipe)
+    c = route_counts(df, "chapter").set_index("route")
+    assert c.loc[DEFAULT_ROUTE, ["numbers", "within 2 %", "within 10 %"]].tolist() == [3, 1, 2]
+    assert c.loc["first_max", ["numbers", "within 2 %", "within 10 %",
+                               "default within 10 %"]].tolist() == [2, 0, 2, 1]
+    ch = route_changes(df, "first_max", 0.02)
+    assert ch.id.tolist() == ["ch4.x1"] and ch["change (%)"].iloc[0] == pytest.approx(-28.0)
+    write_table(df, tmp_path / "t.csv", tmp_path / "t.md")
+    text = (tmp_path / "t.md").read_text()
+    assert "per chapter and route" in text and "moves by more than 2 %" in text

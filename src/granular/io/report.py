@@ -88,8 +88,10 @@ def paper_table_html(df: pd.DataFrame) -> str:
         if has_rel:
             counts[cls] += 1
         pipeline = _fmt(r.pipeline) if r.status != "missing" else "<span class=miss>missing</span>"
+        route = getattr(r, "route", "")
         rows.append(
-            f"<tr><td><code>{_fmt(r.id)}</code></td><td>{_fmt(r.quantity)}</td>"
+            f"<tr><td><code>{_fmt(r.id)}</code></td><td>{_fmt(route)}</td>"
+            f"<td>{_fmt(r.quantity)}</td>"
             f"<td>{_fmt(r.where)}</td><td>{_fmt(r.source)}</td>"
             f"<td class=num>{_fmt(r.paper)}</td><td class=num>{pipeline}</td>"
             f"<td>{_fmt(r.unit)}</td>"
@@ -97,17 +99,52 @@ def paper_table_html(df: pd.DataFrame) -> str:
             f"<td>{_fmt(r.note)}</td></tr>")
     legend = " ".join(f"<span class={cls}>{label}: {counts[cls]}</span>"
                       for _, cls, label in BANDS)
-    n_missing = int((df.status == "missing").sum())
+    main = df[df.route == ""] if "route" in df else df
+    n_missing = int((main.status == "missing").sum())
+    summary = ""
+    if "route" in df and "source" in df and len(df):
+        from granular.io.paper import route_changes, route_counts
+
+        summary = (
+            "<h2>Within 2 % and 10 % of the text, per chapter and route</h2>"
+            "<p>The default route is the one the figures use; another route is counted on "
+            "the ids it covers, beside the default route on the same ids.</p>"
+            + _html_table(route_counts(df, "chapter"))
+            + "<h2>The same per source</h2>" + _html_table(route_counts(df, "source"))
+            + "<h2>Numbers the first-peak reading moves by more than 2 %</h2>"
+            "<p>Route <code>first_max</code> (each hump's first local maximum) against the "
+            "default (the maximum of the first hump above the threshold).</p>"
+            + _html_table(route_changes(df, "first_max", 0.02)))
     body = (
-        f"<p>{len(df)} quantities of <code>config/paper_values.yaml</code>, "
-        f"{len(df) - n_missing} with a pipeline value, {n_missing} missing. Relative "
-        "difference = pipeline / paper - 1; the note names what the pipeline measured "
-        "and, for a large difference, the mechanism.</p>"
+        f"<p>{len(main)} quantities of <code>config/paper_values.yaml</code>, "
+        f"{len(main) - n_missing} with a pipeline value, {n_missing} missing"
+        + (f"; {len(df) - len(main)} more rows by another route (a reading of the text "
+           "the figures do not use, or contact laws from mechanics)" if len(df) > len(main)
+           else "")
+        + ". Relative difference = pipeline / paper - 1; the note names what the pipeline "
+        "measured and, for a large difference, the mechanism.</p>"
+        + summary
+        + "<h2>Every number</h2>"
         f"<p class=legend>{legend}</p>"
-        "<table><tr><th>id</th><th>quantity</th><th>where</th><th>source</th>"
+        "<table><tr><th>id</th><th>route</th><th>quantity</th><th>where</th><th>source</th>"
         "<th>paper</th><th>pipeline</th><th>unit</th><th>rel. diff.</th><th>note</th></tr>"
         + "\n".join(rows) + "</table>")
     return page("Paper vs pipeline", body)
+
+
+def _html_table(df: pd.DataFrame) -> str:
+    """A plain table of a small DataFrame (numbers right-aligned)."""
+    if not len(df):
+        return "<p>None.</p>"
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
+    body = []
+    for r in df.itertuples(index=False):
+        cells = []
+        for x in r:
+            num = isinstance(x, (int, float)) and not isinstance(x, bool)
+            cells.append(f"<td class=num>{_fmt(x)}</td>" if num else f"<td>{_fmt(x)}</td>")
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    return f"<table><tr>{head}</tr>" + "\n".join(body) + "</table>"
 
 
 # columns of the numerics page: dataset path, then attributes of the dataset
