@@ -11,6 +11,20 @@ ch4_hc:
     duration_per_particle: 2.5e-4  # s of run time per particle of the chain: the
                             # first hump of particle N - 4 passes, also at M/m = 10
     hump_threshold: 0.2     # first hump: samples above this fraction of the maximum
+    # The impactor of every study but the validation. The text's FE model strikes the
+    # chain with a sphere (sec. 4.1.1.2) whose density sets M/m (sec. 4.1.3); its size
+    # and material are not stated for the parametric studies. Our reading: the
+    # experiment's PTFE ball (sec. 4.1.1.1), the one sphere of the chapter whose size
+    # and material are given, with which the FE chain was validated (Fig. 24(b)); the
+    # study `readings` runs the others (metal spheres of the same size, the ring term
+    # left out, a tube of the chain's geometry). Its contact: Hertz on the tube's side
+    # in series with the struck tube's half ring compression (`ring`).
+    impactor:
+      shape: sphere         # sphere, or tube (the chain's tube through the tube-tube law)
+      material: ptfe_ch4    # its E and nu; the density follows from M/m
+      diameter: 0.01588     # m, the experiment's ball
+      hertz: equivalent     # equivalent radius (as the validation) or elliptical
+      ring: true            # the struck tube's ring compression in series
 
   # Figs. 24(c, d), 25, 26, 65 (sec. 4.1.3.1, App. K).
   velocity:
@@ -50,12 +64,40 @@ ch4_hc:
     count: 20
     cases: [[20, 0.1], [20, 1.0], [16, 1.0]]
 
+  # The headline numbers (mu(16) at four velocities, Tables 6, 7 and 8) under each
+  # reading of the set-up: each variant's entries replace the chain's impactor's
+  # (`calibration: boxed`: the tube law compressed in the text's box, sec. 4.1.1.1).
+  readings:
+    r_over_t: 20
+    count: 20
+    velocities: [0.1, 0.5, 1.0, 10.0]      # mu(16), M/m = 1
+    mass_ratio_velocity: 0.1
+    mass_ratios: [0.2, 0.5, 1, 2, 3, 4, 5, 10]  # Table 6
+    thickness_velocity: 1.0
+    thickness_ratios: [2, 4, 16, 20]       # Table 7, M/m = 1
+    optimum_mass_ratios: [0.1, 0.5, 1, 5]  # Table 8 (with the velocities)
+    variants:
+      ptfe_sphere: {}
+      ptfe_sphere_no_ring: {ring: false}
+      al_sphere: {material: al6061_ch4}
+      al_sphere_no_ring: {material: al6061_ch4, ring: false}
+      steel_sphere: {material: steel_ch2}
+      steel_sphere_no_ring: {material: steel_ch2, ring: false}
+      tube_impactor: {shape: tube}
+      boxed: {calibration: boxed}
+    # the variants that are readings of the text (routes of the paper table beside the
+    # chain's default); the ones without the ring term are a model sensitivity only
+    routes: [al_sphere, steel_sphere, tube_impactor, boxed]
+
   # Fig. 24(b), simulation half: the experiment's chain (sec. 4.1.1.1).
   validation:
     r_over_t: 5.77
     count: 20
     particle_mass: 5.00e-3  # kg, the text's measured mass
-    striker: {material: ptfe_ch4, diameter: 0.01588, mass: 4.50e-3, velocity: 0.30}
+    # the ball's Hertz contact with the first tube's half ring compression in series
+    # (the run without the ring term is stored beside it)
+    striker: {material: ptfe_ch4, diameter: 0.01588, mass: 4.50e-3, velocity: 0.30,
+              hertz: equivalent}
     sensors: [1, 3, 6, 8]   # film sensors between particles 1-2, 3-4, 6-7, 8-9
     duration: 4.0e-3
 

@@ -13,3 +13,15 @@ ch4_hc:
     mass_ratios: [0.5, 5]
   text_exponent:
     cases: [[20, 0.1]]
+  readings:
+    velocities: [0.1, 1.0, 10.0]
+    mass_ratios: [0.5, 2, 10]
+    thickness_ratios: [2, 20]
+    optimum_mass_ratios: [0.5, 5]
+    variants:
+      ptfe_sphere: {}
+      ptfe_sphere_no_ring: {ring: false}
+      steel_sphere: {material: steel_ch2}
+      tube_impactor: {shape: tube}
+      boxed: {calibration: boxed}
+    routes: [steel_sphere, tube_impactor, boxed]

@@ -1,7 +1,8 @@
 """Chapter 4.1: hollow-cylinder chains on the FE calibration (granular.studies.ch4_hc).
 
-A small calibration (R/t = 20, 6 points, large rotations) is made once; the chains are
-the chapter's, shortened where it does not change what is tested.
+A small calibration (R/t = 16 and 20, 6 points, large rotations) is made once; the
+chains are the chapter's (the PTFE sphere impactor, Hertz in series with the struck
+tube's ring compression), shortened where it does not change what is tested.
 """
 
 from __future__ import annotations
@@ -37,9 +38,17 @@ def vel(cal_path):
     return H.velocity(cfg, inputs=[cal_path])
 
 
-def _mu16(cal, v, law=None, safety=None, form="tabulated"):
+TUBE = {**CFG["chain"], "impactor": {"shape": "tube"}}
+
+
+def _run_scene(sc_map: dict):
+    sc = build_scene(sc_map)
+    return run(sc.system, sc.duration, sc.record, sc.numerics)
+
+
+def _mu16(cal, v, law=None, safety=None, form="tabulated", chain=None, mr=1.0):
     mat = load_materials()[CFG["chain"]["material"]]
-    sc_map, _ = H.chain_scene(cal, CFG["chain"], mat, 20.0, 20, v, 1.0, form,
+    sc_map, _ = H.chain_scene(cal, chain or CFG["chain"], mat, 20.0, 20, v, mr, form,
                               20 * CFG["chain"]["duration_per_particle"], law)
     if safety is not None:
         sc_map["numerics"] = {"safety": safety}
@@ -56,13 +65,41 @@ def test_every_run_balances_energy(vel):
 
 def test_a_linear_law_gives_velocity_independent_mitigation(cal_path):
     # F = k d is linear: every force scales with the striker velocity, mu cannot move
+    # (the tube impactor, on the same linear law; a Hertz sphere would not be linear)
     import xarray as xr
 
     cal = xr.open_dataset(cal_path)
     law = {"k": 1.0e5, "n": 1.0}
-    a, _ = _mu16(cal, 0.1, law)
-    b, _ = _mu16(cal, 1.0, law)
+    a, _ = _mu16(cal, 0.1, law, chain=TUBE)
+    b, _ = _mu16(cal, 1.0, law, chain=TUBE)
     assert a == pytest.approx(b, rel=1e-9)  # measured: 2.7e-15
+
+
+def test_the_sphere_impactor_is_hertz_in_series_with_the_ring(cal_path):
+    """The impactor's law is the series kind: Hertz alone without the ring term (the
+    same chain as a Hertz power law), and with it the link is softer (a longer pulse
+    of the impactor's contact, a lower peak)."""
+    import xarray as xr
+
+    from granular.laws import contact as LC
+
+    cal = xr.open_dataset(cal_path)
+    tab = load_materials()
+    imp = CFG["chain"]["impactor"]
+    no_ring = {**CFG["chain"], "impactor": {**imp, "ring": False}}
+    K = LC.hertz_sphere_cylinder(tab[imp["material"]], imp["diameter"] / 2,
+                                 tab[CFG["chain"]["material"]], CFG["chain"]["a"] / 2).K
+    sc_map, _ = H.chain_scene(cal, no_ring, tab[CFG["chain"]["material"]], 20.0, 20, 0.1,
+                              1.0, "tabulated", 5e-3)
+    assert sc_map["striker"]["contact"] == {"law": "series", "parts": [{"k": K, "n": 1.5}]}
+    hz = {**sc_map, "striker": {**sc_map["striker"], "contact": {"k": K, "n": 1.5}}}
+    a, b = _run_scene(sc_map), _run_scene(hz)
+    np.testing.assert_allclose(a.peak_force, b.peak_force, rtol=1e-9)
+    m_ring = H.measure(_mu16(cal, 0.1)[1], 20, CFG["chain"]["a"], 0.2)
+    m_bare = H.measure(a, 20, CFG["chain"]["a"], 0.2)
+    assert m_ring["duration"] > m_bare["duration"]  # measured 0.25 against 0.13 ms
+    assert m_ring["Fm"][0] < m_bare["Fm"][0]
+    assert _mu16(cal, 0.1)[1].energy_error < 1e-6
 
 
 def test_speed_does_not_depend_on_the_impact_velocity(vel):
@@ -114,7 +151,8 @@ def test_trends_are_checked_by_code(cal_path, vel):
     t = trends(vel, mr, th, ln)
     assert set(t) == {"mitigation stronger at higher velocity",
                       "mitigation stronger at higher R/t", "optimum closer with velocity",
-                      "optimum farther with M/m"}
+                      "optimum farther with M/m",
+                      "impulse shorter than 0.2 ms for M/m < 1, longer for M/m > 1"}
     assert t["mitigation stronger at higher R/t"][0]  # mu(16) R/t 16 > R/t 20
     assert np.isfinite(ln.attrs["fit_peak"]) and 3 < ln.attrs["fit_peak"] < 12
     assert ln.attrs["fit_z"] < 0

@@ -6,8 +6,8 @@ from granular.studies import ch4_hc as _ch4_hc
 
 check_target("ch4_hc", _ch4_hc)
 
-_CH4 = ["velocity", "mass_ratio", "thickness", "length", "text_exponent", "validation",
-        "stress", "gravity"]
+_CH4 = ["velocity", "mass_ratio", "thickness", "length", "text_exponent", "readings",
+        "validation", "stress", "gravity"]
 _CH4_MAT = MATERIALS[config["ch4_hc"]["chain"]["material"]]
 
 
@@ -18,7 +18,8 @@ def _fig(inputs, label, kind="R", **kw):
 target(
     "ch4_hc",
     title="Chapter 4.1",
-    studies={s: Study(merged_cfg("ch4_hc", "chain", s), inputs=["contact_laws/tubes_al6061"])
+    studies={s: Study(merged_cfg("ch4_hc", "chain", s), inputs=["contact_laws/tubes_al6061"]
+                      + (["contact_laws/tubes_al6061_boxed"] if s == "readings" else []))
              for s in _CH4},
     figures={
         "fig24cd": _fig(["velocity"], "24cd"), "fig25b": _fig(["velocity"], "25b", paper=True),
@@ -29,16 +30,21 @@ target(
         "fig64b": _fig(["stress"], "64b", paper=True), "fig63": _fig(["gravity"], "63"),
     },
     tables={
-        "table6": Table(["mass_ratio"], paper=True), "table7": Table(["thickness"], paper=True),
-        "table8": Table(["length"], paper=True),
+        "table6": Table(["mass_ratio", "readings"], paper=True),
+        "table7": Table(["thickness", "readings"], paper=True),
+        "table8": Table(["length", "readings"], paper=True),
+        "mu16": Table(["velocity", "readings"], func="table_mu16", paper=True),
+        "impactors": Table(["velocity", "mass_ratio", "thickness", "length", "readings"],
+                           func="table_impactors", paper=True),
         "laws": Table(["velocity", "mass_ratio", "thickness", "text_exponent"],
                       func="table_laws"),
-        "trends": Table(["velocity", "mass_ratio", "thickness", "length"],
+        "trends": Table(["velocity", "mass_ratio", "thickness", "length", "readings"],
                         func="table_trends"),
     },
     # every study with a paper id (gravity has none); V_Y = Y / sqrt(E rho) (sec.
     # 4.1.3.1) from the material and the calibration's yield stress
-    values=Values([s for s in _CH4 if s != "gravity"], kwargs={
+    values=Values(["velocity", "mass_ratio", "thickness", "length", "text_exponent",
+                   "readings", "validation", "stress"], kwargs={
         "yield_velocity": float(config["contact_laws"]["families"]["tubes_al6061"][
             "yield_stress"]) / math.sqrt(_CH4_MAT.E * _CH4_MAT.rho),
         "spread_max": config["ch4_hc"]["velocity"]["speed_spread_max"]}),

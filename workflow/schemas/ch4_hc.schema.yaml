@@ -16,6 +16,16 @@ properties:
       record_interval: {$ref: "#/definitions/positive"}
       duration_per_particle: {$ref: "#/definitions/positive"}
       hump_threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      impactor:
+        type: object
+        description: checked by granular.studies.ch4_hc.impactor_of
+        properties:
+          shape: {enum: [sphere, tube]}
+          material: {type: string}
+          diameter: {$ref: "#/definitions/positive"}
+          hertz: {enum: [equivalent, elliptical]}
+          ring: {type: boolean}
+        additionalProperties: false
     required: [material, a, length, record_interval, duration_per_particle, hump_threshold]
     additionalProperties: false
   velocity:
@@ -69,6 +79,34 @@ properties:
         minItems: 1
     required: [n, count, cases]
     additionalProperties: false
+  readings:
+    type: object
+    properties:
+      r_over_t: {type: number, minimum: 1}
+      count: {type: integer}
+      velocities: {type: array, items: {$ref: "#/definitions/velocity"}, minItems: 1}
+      mass_ratio_velocity: {$ref: "#/definitions/velocity"}
+      mass_ratios: {$ref: "#/definitions/poslist"}
+      thickness_velocity: {$ref: "#/definitions/velocity"}
+      thickness_ratios: {type: array, items: {type: number, minimum: 1}, minItems: 1}
+      optimum_mass_ratios: {$ref: "#/definitions/poslist"}
+      variants:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          properties:
+            shape: {enum: [sphere, tube]}
+            material: {type: string}
+            diameter: {$ref: "#/definitions/positive"}
+            hertz: {enum: [equivalent, elliptical]}
+            ring: {type: boolean}
+            calibration: {enum: [free, boxed]}
+          additionalProperties: false
+      routes: {type: array, items: {type: string}}
+    required: [r_over_t, count, velocities, mass_ratio_velocity, mass_ratios,
+               thickness_velocity, thickness_ratios, optimum_mass_ratios, variants, routes]
+    additionalProperties: false
   validation:
     type: object
     properties:
@@ -82,6 +120,7 @@ properties:
           diameter: {$ref: "#/definitions/positive"}
           mass: {$ref: "#/definitions/positive"}
           velocity: {$ref: "#/definitions/velocity"}
+          hertz: {enum: [equivalent, elliptical]}
         required: [material, diameter, mass, velocity]
         additionalProperties: false
       sensors: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
@@ -108,6 +147,6 @@ properties:
       g: {type: number, exclusiveMinimum: 0, maximum: 1000}
     required: [r_over_t, velocity, count, g]
     additionalProperties: false
-required: [chain, velocity, mass_ratio, thickness, length, text_exponent, validation, stress,
-           gravity]
+required: [chain, velocity, mass_ratio, thickness, length, text_exponent, readings,
+           validation, stress, gravity]
 additionalProperties: false

@@ -1,12 +1,27 @@
 """Chapter 4.1: chains of hollow 6061-T6 cylinders (Zhang sec. 4.1, App. I-K).
 
 Every chain: N tubes (2R = 19.05 mm, length 19.05 mm, R/t given) in a row ending on a
-rigid wall, struck by a tube of the same geometry whose mass is M = (M/m) m (the text
-sets M through the impactor's density). The links follow the plane-strain FE
-calibration of the tube (``inputs[0]``, results/contact_laws/tubes_al6061.nc; a link
-reads the curve at the centre-to-centre approach, the wall contact at the cylinder-wall
-approach, granular.mechanics.calibrated), either as the FE curve itself
-(``tabulated``) or as its fitted power law (``power``); every study runs both.
+rigid wall, struck by an impactor of mass M = (M/m) m (the text sets M through the
+impactor's density, sec. 4.1.3). The links follow the plane-strain FE calibration of
+the tube (``inputs[0]``, results/contact_laws/tubes_al6061.nc; a link reads the curve
+at the centre-to-centre approach, the wall contact at the cylinder-wall approach,
+granular.mechanics.calibrated), either as the FE curve itself (``tabulated``) or as
+its fitted power law (``power``); every study runs both.
+
+The impactor (``chain.impactor``, :func:`impactor_of`): the text's FE model strikes
+the chain with a **sphere** (its mesh is graded "from the contact point to the middle
+plane of the sphere", sec. 4.1.1.2), whose size and material it does not state for
+the parametric studies. The default is the experiment's PTFE ball (2R = 15.88 mm,
+sec. 4.1.1.1) with its density set by M/m: the chapter's FE chain is said to be
+consistent with the experiment's set-up and was validated with that ball (Fig.
+24(b)), and the parametric studies are said to vary only the impactor's density. Its
+contact is the sphere's Hertz indentation into the first tube's side in series with
+that tube's own half ring compression from the calibration
+(:func:`granular.mechanics.calibrated.sphere_on_tube_spec`, the ``series`` law kind).
+``shape: tube`` is the earlier reading: a tube of the chain's geometry through the
+tube-tube link. The study :func:`impactors` runs the chapter's headline cases under
+each reading (PTFE, aluminium and steel spheres, with and without the ring term, and
+the tube).
 
 Measures (SPEC sec. 0, Zhang sec. 4.1.3.1), all on the *particle force*
 ``(F_left + F_right)/2`` of particle i (1..N):
@@ -39,15 +54,20 @@ from granular.io.progress import progress
 from granular.measures import waves
 from granular.measures.humps import first_hump, hump_width
 from granular.measures.mitigation import optimum
-from granular.mechanics.calibrated import calibrated_range, geometry_of, law_spec
+from granular.mechanics.calibrated import (
+    calibrated_range,
+    geometry_of,
+    law_spec,
+    sphere_on_tube_spec,
+)
 from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies.common import ChapterScene, int_list, integer, within
 
 __all__ = ["chain_scene", "numerics_scene", "measure", "velocity", "mass_ratio", "thickness",
-           "length",
+           "length", "impactor_of", "impactor_law", "impactor_label", "readings",
            "validation", "stress", "gravity",
-           "text_exponent", "FORMS"]
+           "text_exponent", "FORMS", "IMPACTOR_SHAPES", "HERTZ_MODELS"]
 
 
 def check_config(cfg: dict, materials: dict | None = None, config: dict | None = None
@@ -55,13 +75,33 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
     """Chapter 4.1: every chain has at least 15 particles (the speed is taken between
     particles 6 and 11 and mu is reported up to N - 4, through particle 16 at N = 20);
     ``mass_ratio.probes`` particles in [1, N - 4]."""
+    table = materials or load_materials()
+    chain = cfg.get("chain", {})
+    if isinstance(chain, dict) and "impactor" in chain:
+        impactor_of(chain, table, "chain.impactor")
+    rd = cfg.get("readings")
+    if isinstance(rd, dict) and isinstance(rd.get("variants"), dict):
+        for name, v in rd["variants"].items():
+            v = dict(v or {})
+            which = v.pop("calibration", "free")
+            if which not in ("free", "boxed"):
+                raise SceneError(f"readings.variants.{name}.calibration",
+                                 f"must be 'free' or 'boxed', got {which!r}")
+            spec = {**chain.get("impactor", {}), **v}
+            if spec.get("shape") == "tube":
+                spec = {"shape": "tube"}
+            impactor_of({**chain, "impactor": spec}, table, f"readings.variants.{name}")
+        for k, r in enumerate(rd.get("routes", [])):
+            if r not in rd["variants"]:
+                raise SceneError(f"readings.routes[{k}]", f"{r!r} is not a variant "
+                                                          f"({sorted(rd['variants'])})")
     val = cfg.get("validation")
     if isinstance(val, dict) and "sensors" in val and "count" in val:
         n = int(val["count"])
         within(int_list(val["sensors"], "validation.sensors"), "validation.sensors", 1, n - 1,
                 f"contacts between particles of the {n}-particle chain")
     for study in ("velocity", "mass_ratio", "thickness", "length", "text_exponent",
-                  "stress", "gravity"):
+                  "stress", "gravity", "readings"):
         block = cfg.get(study)
         if not isinstance(block, dict):
             continue
@@ -102,13 +142,110 @@ def _material(cfg: dict, materials: dict[str, Material] | None) -> Material:
                          ) from None
 
 
+IMPACTOR_SHAPES = ("sphere", "tube")
+HERTZ_MODELS = ("equivalent", "elliptical")
+#: the impactor when the config gives none: the earlier reading (a tube of the chain's
+#: geometry), so that a chain block without the key keeps its old scene
+TUBE_IMPACTOR = {"shape": "tube"}
+
+
+def impactor_of(chain: dict, materials: dict[str, Material] | None = None,
+                key: str = "chain.impactor") -> dict:
+    """The impactor of a chain block, checked: ``{shape, material, diameter, hertz,
+    ring}``.
+
+    ``shape: sphere`` (the text's FE impactor): ``material`` (its E and nu; the density
+    follows from M/m), ``diameter`` [m], ``hertz`` (``equivalent`` radius or exact
+    ``elliptical`` Hertz, :func:`granular.laws.contact.hertz_sphere_cylinder`),
+    ``ring`` (the struck tube's half ring compression in series with the Hertz
+    indentation; False: Hertz alone). ``shape: tube``: a tube of the chain's geometry
+    through the tube-tube link (no other key). No ``impactor`` key: the tube.
+
+    Raises
+    ------
+    SceneError
+        Naming the key of a bad entry.
+    """
+    raw = chain.get("impactor", TUBE_IMPACTOR)
+    if not isinstance(raw, dict):
+        raise SceneError(key, "must be a mapping {shape, material, diameter, hertz, ring}")
+    shape = raw.get("shape", "sphere")
+    if shape not in IMPACTOR_SHAPES:
+        raise SceneError(f"{key}.shape", f"must be one of {list(IMPACTOR_SHAPES)}, got "
+                                         f"{shape!r}")
+    if shape == "tube":
+        extra = sorted(set(raw) - {"shape"})
+        if extra:
+            raise SceneError(f"{key}.{extra[0]}", "a tube impactor takes no other key (it "
+                                                  "is the chain's tube)")
+        return {"shape": "tube"}
+    allowed = {"shape", "material", "diameter", "hertz", "ring"}
+    extra = sorted(set(raw) - allowed)
+    if extra:
+        raise SceneError(f"{key}.{extra[0]}", f"unknown key; a sphere impactor takes "
+                                              f"{sorted(allowed)}")
+    table = materials or load_materials()
+    mat = raw.get("material")
+    if mat not in table:
+        raise SceneError(f"{key}.material", f"unknown material {mat!r}")
+    try:
+        diameter = float(raw.get("diameter"))
+    except (TypeError, ValueError):
+        raise SceneError(f"{key}.diameter", "must be a number (m)") from None
+    if not (math.isfinite(diameter) and 0.0 < diameter < 1.0):
+        raise SceneError(f"{key}.diameter", f"must be in (0, 1) m, got {diameter:g}")
+    hertz = raw.get("hertz", "equivalent")
+    if hertz not in HERTZ_MODELS:
+        raise SceneError(f"{key}.hertz", f"must be one of {list(HERTZ_MODELS)}, got "
+                                         f"{hertz!r}")
+    ring = raw.get("ring", True)
+    if not isinstance(ring, bool):
+        raise SceneError(f"{key}.ring", f"must be true or false, got {ring!r}")
+    return {"shape": "sphere", "material": mat, "diameter": diameter, "hertz": hertz,
+            "ring": ring}
+
+
+def impactor_label(imp: dict) -> str:
+    """One line naming an impactor reading, for datasets and captions."""
+    if imp["shape"] == "tube":
+        return "a tube of the chain's geometry, tube-tube law (M/m through its density)"
+    return (f"{imp['material']} sphere, {1e3 * imp['diameter']:g} mm, Hertz "
+            f"({imp['hertz']} radius) on the tube's side"
+            + (" in series with the tube's half ring compression" if imp["ring"] else
+               " alone") + " (M/m through its density)")
+
+
+def impactor_law(imp: dict, cal: xr.Dataset, r_over_t: float, tube: Material,
+                 r_tube: float, materials: dict[str, Material] | None = None,
+                 law: dict | None = None) -> dict:
+    """Scene law of a sphere impactor on the first tube (see the module docstring).
+
+    ``law``: a power-law link law ``{k, n}`` in place of the calibration (the text's
+    exponent); its half compression ``(F / (2^n k))^(1/n)`` is then the ring part.
+    """
+    table = materials or load_materials()
+    sphere = table[imp["material"]]
+    rs = 0.5 * float(imp["diameter"])
+    if law is not None:
+        spec = sphere_on_tube_spec(None, sphere, rs, tube, r_tube, imp["hertz"])
+        if imp["ring"]:
+            spec["parts"].append({"k": float(law["k"]) * 2.0 ** float(law["n"]),
+                                  "n": float(law["n"])})
+        return spec
+    g = geometry_of(cal, r_over_t) if imp["ring"] else None
+    return sphere_on_tube_spec(g, sphere, rs, tube, r_tube, imp["hertz"])
+
+
 def chain_scene(cal: xr.Dataset, cfg: dict, mat: Material, r_over_t: float, count: int,
                 velocity: float, mass_ratio: float, form: str, duration: float,
-                law: dict | None = None) -> tuple[dict, float]:
+                law: dict | None = None, materials: dict[str, Material] | None = None
+                ) -> tuple[dict, float]:
     """Scene mapping of one hollow-cylinder chain, and the particle mass [kg].
 
     ``law`` overrides the calibrated link law (the wall keeps the calibrated wall law
-    of the same form unless ``law`` is given, then both use it scaled by 2^n).
+    of the same form unless ``law`` is given, then both use it scaled by 2^n). The
+    impactor is ``cfg["impactor"]`` (:func:`impactor_of`); its mass is ``mass_ratio``
+    times the tube's.
     """
     a, length = float(cfg["a"]), float(cfg["length"])
     geometry_of(cal, r_over_t)  # the calibration must hold this R/t
@@ -120,15 +257,28 @@ def chain_scene(cal: xr.Dataset, cfg: dict, mat: Material, r_over_t: float, coun
         wall = law_spec(cal, r_over_t, "wall", form)
     else:
         wall = {"k": law["k"] * 2.0 ** law["n"], "n": law["n"]}
+    imp = impactor_of(cfg, materials)
+    if imp["shape"] == "tube":
+        # a tube of the same geometry, its mass set as through its density
+        striker = {"shape": "cylinder", "material": cfg["material"], "diameter": a,
+                   "length": length, "mass": mass_ratio * m, "velocity": float(velocity),
+                   "contact": link}
+        tag = ""
+    else:
+        # a sphere whose density gives M = (M/m) m (sec. 4.1.3)
+        striker = {"shape": "sphere", "material": imp["material"],
+                   "diameter": imp["diameter"], "mass": mass_ratio * m,
+                   "velocity": float(velocity),
+                   "contact": impactor_law(imp, cal, r_over_t, mat, R, materials, law)}
+        tag = (f" impactor: {imp['material']} sphere {1e3 * imp['diameter']:g} mm "
+               f"{'with' if imp['ring'] else 'without'} ring")
     sc = {
-        "name": f"ch4_hc R/t={r_over_t:g} N={count} v={velocity:g} M/m={mass_ratio:g} {form}",
+        "name": f"ch4_hc R/t={r_over_t:g} N={count} v={velocity:g} M/m={mass_ratio:g} {form}"
+                f"{tag}",
         "particles": [{"shape": "hollow_cylinder", "material": cfg["material"],
                        "diameter": a, "length": length, "thickness": t,
                        "count": int(count), "contact": link}],
-        # the impactor: a tube of the same geometry, its mass set as through its density
-        "striker": {"shape": "cylinder", "material": cfg["material"], "diameter": a,
-                    "length": length, "mass": mass_ratio * m, "velocity": float(velocity),
-                    "contact": link},
+        "striker": striker,
         "end": {"type": "wall", "material": "rigid", "contact": wall},
         "duration": float(duration),
         "numerics": {"safety": SAFETY},
@@ -146,9 +296,10 @@ def numerics_scene(spec: dict, table: dict[str, Material], inputs=(), key: str =
     Parameters
     ----------
     spec : dict
-        ``{r_over_t, count, velocity, mass_ratio, form, duration, chain}``: ``chain`` the
-        chapter's ``chain`` block, ``form`` one of :data:`FORMS` (the FE curve itself or
-        its power fit).
+        ``{r_over_t, count, velocity, mass_ratio, form, duration, chain}`` and an
+        optional ``impactor`` (:func:`impactor_of`; default an identical tube):
+        ``chain`` the chapter's ``chain`` block, ``form`` one of :data:`FORMS` (the FE
+        curve itself or its power fit).
     table : dict
         Material table.
     inputs : sequence of str
@@ -163,6 +314,9 @@ def numerics_scene(spec: dict, table: dict[str, Material], inputs=(), key: str =
     with xr.open_dataset(inputs[0]) as f:
         cal = f.load()
     chain = dict(spec["chain"])
+    # the work-precision scene strikes with an identical tube (config/numerics.yaml)
+    # unless it names its own impactor
+    chain["impactor"] = spec.get("impactor", TUBE_IMPACTOR)
     if chain.get("material") not in table:
         raise SceneError(f"{key}.chain.material", f"unknown material {chain.get('material')!r}")
     form = str(spec.get("form", "tabulated"))
@@ -170,7 +324,8 @@ def numerics_scene(spec: dict, table: dict[str, Material], inputs=(), key: str =
         raise SceneError(f"{key}.form", f"must be one of {FORMS}, got {form!r}")
     raw, _m = chain_scene(cal, chain, table[chain["material"]], float(spec["r_over_t"]),
                           int(spec["count"]), float(spec["velocity"]),
-                          float(spec.get("mass_ratio", 1.0)), form, float(spec["duration"]))
+                          float(spec.get("mass_ratio", 1.0)), form, float(spec["duration"]),
+                          materials=table)
     sc = build_scene(raw, table)
     return ChapterScene([sc.system], sc.duration, sc.numerics, sc.hash)
 
@@ -182,9 +337,16 @@ def measure(res: RunResult, count: int, a: float, thr: float, probes=(6, 11)) ->
     pf = 0.5 * (F[:, :count] + F[:, 1:count + 1])  # particles 1..N
     humps = [first_hump(t, pf[:, i], thr) for i in range(count)]
     Fm = np.array([h.peak for h in humps])
+    # the other reading of the first peak: each hump's first local maximum
+    Fm1 = np.array([h.first_max for h in humps])
     Ts = np.array([hump_width(t, pf[:, i], humps[i], 0.05) for i in range(count)])
     i, j = probes
     Vs = waves.speed_from_peaks(humps[i - 1].t_peak, humps[j - 1].t_peak, (j - i) * a)
+    try:
+        Vs1 = waves.speed_from_peaks(humps[i - 1].t_first_max, humps[j - 1].t_first_max,
+                                     (j - i) * a)
+    except ValueError:  # the first local maxima do not travel forward
+        Vs1 = float("nan")
     v = res.velocity  # (R, N)
     m = res.system.mass[1:count + 1]
     ke = 0.5 * m[None, :] * v**2
@@ -202,6 +364,8 @@ def measure(res: RunResult, count: int, a: float, thr: float, probes=(6, 11)) ->
     dur = hump_width(t, F[:, 0], h0, 0.05)
     return {"pf": pf, "Fm": Fm, "mu": Fm / Fm[0], "Ts": Ts, "Vs": Vs,
             "Ls": Ts * Vs / (a / 2), "ke_star": ke_star, "duration": dur,
+            "Fm_first_max": Fm1, "mu_first_max": Fm1 / Fm1[0], "Vs_first_max": Vs1,
+            "Ls_first_max": Ts * Vs1 / (a / 2),
             "contact_time": contact_time, "ke_input_star": ke_in,
             "t_peak": np.array([h.t_peak for h in humps])}
 
@@ -210,10 +374,11 @@ def _duration(cfg: dict, count: int) -> float:
     return float(cfg["duration_per_particle"]) * count
 
 
-def _run(cal, cfg, mat, rt, count, v, mr, form, results, hashes, law=None) -> dict:
+def _run(cal, cfg, mat, rt, count, v, mr, form, results, hashes, law=None,
+         materials=None) -> dict:
     sc_map, m = chain_scene(cal, cfg, mat, rt, count, v, mr, form, _duration(cfg, count),
-                            law)
-    sc = build_scene(sc_map)
+                            law, materials)
+    sc = build_scene(sc_map, materials)
     res = run(sc.system, sc.duration, sc.record, sc.numerics)
     results.append(res)
     hashes.append(sc.hash)
@@ -254,6 +419,20 @@ def _per_case(cases: list, key: str, runs: dict, count: int, extra=None,
                                             for c in cases]),
                 {"units": "m s-1", "long_name": "speed between the humps of particles "
                                                 "6 and 11"}),
+        "mu_first_max": (("case", "form", "particle"),
+                         np.array([[runs[c, f]["mu_first_max"] for f in FORMS]
+                                   for c in cases]),
+                         {"units": "1", "long_name": "mu from each hump's first local "
+                                                     "maximum"}),
+        "L_s_first_max": (("case", "form", "particle"),
+                          np.array([[runs[c, f]["Ls_first_max"] for f in FORMS]
+                                    for c in cases]),
+                          {"units": "1", "long_name": "L_s with V_s from the first local "
+                                                      "maxima, units of R"}),
+        "V_s_first_max": (("case", "form"), np.array([[runs[c, f]["Vs_first_max"]
+                                                       for f in FORMS] for c in cases]),
+                          {"units": "m s-1", "long_name": "speed between the first local "
+                                                          "maxima of particles 6 and 11"}),
         "impulse_duration": (("case", "form"), np.array([[runs[c, f]["duration"]
                                                           for f in FORMS] for c in cases]),
                              {"units": "s", "long_name": "5 % width of the impactor "
@@ -325,11 +504,12 @@ def _study(cfg, materials, inputs, key, cases, rt_of, v_of, mr_of, count, name,
     for c in progress(cases, name):
         for f in FORMS:
             runs[c, f] = _run(cal, cfg, mat, rt_of(c), count, v_of(c), mr_of(c), f,
-                              results, hashes)
+                              results, hashes, materials=materials)
     ds = _per_case(cases, key, runs, count, maps=maps, probes=probes)
     ds.attrs.update(study_attrs(results, hashes, name))
     ds.attrs.update({"key": key, "count": count, "a": float(cfg["a"]),
                      "calibration": str(inputs[0]),
+                     "impactor": impactor_label(impactor_of(cfg, materials)),
                      "mass_particle": runs[cases[0], FORMS[0]]["mass"],
                      "report_up_to": count - 4})
     return ds, cal, cfg, mat
@@ -386,21 +566,25 @@ def length(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     results, hashes = [], []
     rt = float(c["r_over_t"])
     long = _run(cal, c, mat, rt, int(c["count_long"]), float(c["velocity"]), 1.0,
-                "tabulated", results, hashes)
+                "tabulated", results, hashes, materials=materials)
     nl = int(c["count_long"])
     upto = nl - 4
     pos = np.arange(2, upto + 1)
     fit = optimum(long["mu"][1:upto], pos)
     cases = [("velocity", float(v), 1.0) for v in c["velocities"]] + [
         ("mass_ratio", float(c["velocity"]), float(m)) for m in c["mass_ratios"]]
-    peaks, perr, labels, whys = [], [], [], []
+    peaks, perr, labels, whys, peaks1, whys1 = [], [], [], [], [], []
     n20 = int(c["count"])
     for kind, v, mr in progress(cases, "ch4_hc optimum"):
-        r = _run(cal, c, mat, rt, n20, v, mr, "tabulated", results, hashes)
+        r = _run(cal, c, mat, rt, n20, v, mr, "tabulated", results, hashes,
+                 materials=materials)
         o = optimum(r["mu"][1:n20 - 4], np.arange(2, n20 - 3))
         peaks.append(o["peak"])
         perr.append(o["peak_err"])
         whys.append(o["why"])
+        p1, _e1, w1 = _optimum_of(r["mu_first_max"], n20)
+        peaks1.append(p1)
+        whys1.append(w1)
         labels.append(f"{kind}={v if kind == 'velocity' else mr:g}")
     p = np.arange(1, nl + 1)
     ds = xr.Dataset(
@@ -412,14 +596,127 @@ def length(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                                         "position of the largest fitted mu* (particles)"}),
          "optimum_err": (("case",), perr, {"units": "1", "long_name":
                                            "its standard error from the fit"}),
-         "optimum_note": (("case",), whys)},
+         "optimum_note": (("case",), whys),
+         "optimum_first_max": (("case",), peaks1, {"units": "1", "long_name":
+                               "the same from mu of the first local maxima"}),
+         "optimum_first_max_note": (("case",), whys1)},
         coords={"particle": p, "position": pos, "case": labels},
     )
     for k in ("y", "z", "mu0", "B", "b", "w", "peak"):
         ds.attrs[f"fit_{k}"] = float(fit[k])
         ds.attrs[f"fit_{k}_err"] = float(fit[f"{k}_err"])
     ds.attrs.update(study_attrs(results, hashes, "ch4_hc length"))
-    ds.attrs.update({"r_over_t": rt, "count_long": nl, "report_up_to": upto})
+    ds.attrs.update({"r_over_t": rt, "count_long": nl, "report_up_to": upto,
+                     "impactor": impactor_label(impactor_of(c, materials))})
+    return ds
+
+
+def _optimum_of(mu: np.ndarray, count: int) -> tuple[float, float, str]:
+    """Table 8's optimum of one N-particle chain: (position, error, why not)."""
+    try:
+        o = optimum(mu[1:count - 4], np.arange(2, count - 3))
+    except (RuntimeError, ValueError) as exc:  # the Eq. 51 fit did not converge
+        return float("nan"), float("nan"), f"the Eq. 51 fit failed: {exc}"
+    return float(o["peak"]), float(o["peak_err"]), str(o["why"])
+
+
+def readings(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
+             ) -> xr.Dataset:
+    """The chapter's headline numbers under each reading of its set-up (sensitivity).
+
+    ``variants``: name -> impactor entries merged over ``chain.impactor``
+    (:func:`impactor_of`; e.g. ``{shape: tube}``, ``{material: steel_ch2, ring:
+    false}``) and an optional ``calibration``: ``free`` (the default, ``inputs[0]``) or
+    ``boxed`` (the tube compressed inside the text's box, ``inputs[1]``). For each, on
+    the FE curve (tabulated): mu(16) at ``velocities`` (R/t =
+    ``r_over_t``, M/m = 1), Table 6's impulse durations at ``mass_ratios`` (0.1 m/s),
+    Table 7's mu(16) at ``thickness_ratios`` (1 m/s, M/m = 1) and Table 8's optimum
+    positions at the velocities and at ``optimum_mass_ratios`` (N = ``count``). A case
+    that two of these share runs once.
+    """
+    c = _merge(cfg)
+    cals = {"free": _calibration(inputs)}
+    if len(inputs) > 1:
+        cals["boxed"] = _calibration(inputs[1:])
+    mat = _material(c, materials)
+    n = int(c["count"])
+    rt0 = float(c["r_over_t"])
+    v_tab7 = float(c["thickness_velocity"])
+    v_tab6 = float(c["mass_ratio_velocity"])
+    vel = [float(x) for x in c["velocities"]]
+    mrs = [float(x) for x in c["mass_ratios"]]
+    rts = [float(x) for x in c["thickness_ratios"]]
+    omrs = [float(x) for x in c["optimum_mass_ratios"]]
+    cases = sorted({(v, 1.0, rt0) for v in vel} | {(v_tab6, m, rt0) for m in mrs + omrs}
+                   | {(v_tab7, 1.0, r) for r in rts})
+    names = list(c["variants"])
+    base = dict(c.get("impactor", TUBE_IMPACTOR))
+    results, hashes = [], []
+    nv, nc = len(names), len(cases)
+    mu16 = np.full((nv, nc), np.nan)
+    dur = np.full((nv, nc), np.nan)
+    ctime = np.full((nv, nc), np.nan)
+    Fm1 = np.full((nv, nc), np.nan)
+    opt = np.full((nv, nc), np.nan)
+    opt_err = np.full((nv, nc), np.nan)
+    beyond = np.zeros((nv, nc), dtype=int)
+    eerr = np.full((nv, nc), np.nan)
+    notes = np.full((nv, nc), "", dtype=object)
+    labels = []
+    calib = []
+    for i, name in enumerate(names):
+        spec = {**base, **(c["variants"][name] or {})}
+        which = spec.pop("calibration", "free")
+        if which not in cals:
+            raise SceneError(f"readings.variants.{name}.calibration",
+                             f"must be one of {sorted(cals)} (the calibrations given)")
+        cal = cals[which]
+        calib.append(which)
+        if spec.get("shape") == "tube":
+            spec = {"shape": "tube"}
+        chain = {**c, "impactor": spec}
+        imp = impactor_of(chain, materials, f"readings.variants.{name}")
+        labels.append(("tube of the chain's geometry (tube-tube law)" if imp["shape"] == "tube"
+                       else f"{imp['material']} sphere {1e3 * imp['diameter']:g} mm, Hertz "
+                            f"({imp['hertz']}) {'+ ring' if imp['ring'] else 'alone'}")
+                      + ("" if which == "free" else f"; {which} tube law"))
+        for j, (v, mr, rt) in enumerate(progress(cases, f"ch4_hc reading {name}")):
+            r = _run(cal, chain, mat, rt, n, v, mr, "tabulated", results, hashes,
+                     materials=materials)
+            mu16[i, j] = r["mu"][15]
+            dur[i, j] = r["duration"]
+            ctime[i, j] = r["contact_time"]
+            Fm1[i, j] = r["Fm"][0]
+            opt[i, j], opt_err[i, j], notes[i, j] = _optimum_of(r["mu"], n)
+            beyond[i, j] = r["beyond"]
+            eerr[i, j] = r["energy_error"]
+    arr = np.array(cases)
+    d = ("variant", "case")
+    ds = xr.Dataset(
+        {"mu16": (d, mu16, {"units": "1", "long_name": "mu(16), first-hump maxima"}),
+         "impulse_duration": (d, dur, {"units": "s", "long_name": "5 % width of the "
+                                       "impactor contact force's first hump"}),
+         "contact_time": (d, ctime, {"units": "s", "long_name": "impactor-particle 1 "
+                                     "contact time (NaN: still touching at the end)"}),
+         "F_m1": (d, Fm1, {"units": "N", "long_name": "first-hump maximum of particle 1"}),
+         "optimum": (d, opt, {"units": "1", "long_name": "position of the largest fitted "
+                                                         "mu* (particles)"}),
+         "optimum_err": (d, opt_err, {"units": "1", "long_name": "its standard error"}),
+         "optimum_note": (d, notes.astype(str)),
+         "links_beyond_range": (d, beyond, {"units": "1", "long_name": "links past the "
+                                            "calibrated approach"}),
+         "energy_error": (d, eerr, {"units": "1", "long_name": "relative energy error"})},
+        coords={"variant": names, "case": np.arange(nc),
+                "description": ("variant", labels),
+                "calibration": ("variant", calib),
+                "velocity": ("case", arr[:, 0], {"units": "m s-1"}),
+                "mass_ratio": ("case", arr[:, 1], {"units": "1"}),
+                "r_over_t": ("case", arr[:, 2], {"units": "1"})})
+    ds.attrs.update(study_attrs(results, hashes, "ch4_hc readings"))
+    ds.attrs.update({"count": n, "r_over_t": rt0, "mass_ratio_velocity": v_tab6,
+                     "thickness_velocity": v_tab7, "default_impactor":
+                     str(impactor_of(c, materials)),
+                     "routes": ",".join(str(r) for r in c.get("routes", []))})
     return ds
 
 
@@ -441,9 +738,10 @@ def text_exponent(cfg: dict, materials: dict[str, Material] | None = None, input
         F = g.force.values
         mid = d.size // 2
         law = {"k": float(F[mid] / d[mid] ** n), "n": n}
-        fe = _run(cal, c, mat, rt, int(c["count"]), v, 1.0, "tabulated", results, hashes)
+        fe = _run(cal, c, mat, rt, int(c["count"]), v, 1.0, "tabulated", results, hashes,
+                  materials=materials)
         tx = _run(cal, c, mat, rt, int(c["count"]), v, 1.0, "power", results, hashes,
-                  law=law)
+                  law=law, materials=materials)
         rows.append((rt, v, fe["mu"][15], tx["mu"][15]))
     ds = xr.Dataset({"mu16_fe": (("case",), [r[2] for r in rows], {"units": "1"}),
                      "mu16_text_n": (("case",), [r[3] for r in rows], {"units": "1"}),
@@ -452,6 +750,7 @@ def text_exponent(cfg: dict, materials: dict[str, Material] | None = None, input
                     coords={"case": np.arange(len(rows))})
     ds.attrs.update(study_attrs(results, hashes, "ch4_hc text exponent"))
     ds.attrs["n_text"] = n
+    ds.attrs["impactor"] = impactor_label(impactor_of(c, materials))
     return ds
 
 
@@ -462,10 +761,13 @@ def validation(cfg: dict, materials: dict[str, Material] | None = None, inputs=(
     N = 20 tubes of R/t = 5.77 and mass 5.00 g (the text's, measured; the calibration's
     density gives a little less) on a rigid base, struck by a PTFE ball (15.88 mm,
     4.50 g) at 0.30 m/s. The ball's contact is Hertz's sphere on a cylinder's side
-    (equivalent radius, granular.laws.contact.hertz_sphere_cylinder): the PTFE is 47
-    times softer than the aluminium, so its indentation dwarfs the tube's ring
-    compliance (at the peak force about 4 um of ring against 20 um of Hertz), which is
-    left out. Gravity is off (Fig. 63 is the study of it). Contact forces between
+    (``striker.hertz``: equivalent radius or elliptical) in series with the struck
+    tube's half ring compression from the calibration (``striker.ring``; the
+    ``series`` law, granular.mechanics.calibrated.sphere_on_tube_spec). The PTFE is
+    47 times softer than the aluminium, so its indentation dwarfs the ring's: the run
+    is repeated without the ring term and both are stored (``contact_force`` with it,
+    ``contact_force_no_ring`` without), so the figure and the attributes say how small
+    it is. Gravity is off (Fig. 63 is the study of it). Contact forces between
     particles 1-2, 3-4, 6-7 and 8-9 (the film sensors).
     """
     c = _merge(cfg)
@@ -477,35 +779,60 @@ def validation(cfg: dict, materials: dict[str, Material] | None = None, inputs=(
     a, length = float(c["a"]), float(c["length"])
     st = c["striker"]
     sensors = [int(s) for s in c["sensors"]]
-    sc_map = {
-        "name": "ch4_hc validation",
-        "particles": [{"shape": "hollow_cylinder", "material": c["material"], "diameter": a,
-                       "length": length, "thickness": a / 2 / rt, "count": count,
-                       "mass": float(c["particle_mass"]), "contact": law}],
-        "striker": {"shape": "sphere", "material": st["material"],
-                    "diameter": float(st["diameter"]), "mass": float(st["mass"]),
-                    "velocity": float(st["velocity"])},
-        "end": {"type": "wall", "material": "rigid", "contact": wall},
-        "duration": float(c["duration"]),
-        "record": {"contacts": sensors, "series": ["contact_force"],
-                   "interval": float(c["record_interval"])},
-    }
-    # the ball on the first tube: Hertz sphere on a cylinder's side (stated above)
-    from granular.laws.contact import hertz_sphere_cylinder
-
     table = materials or load_materials()
-    hz = hertz_sphere_cylinder(table[st["material"]], float(st["diameter"]) / 2,
-                               table[c["material"]], a / 2)
-    sc_map["striker"]["contact"] = {"k": hz.K, "n": 1.5}
-    sc = build_scene(sc_map, table)
-    res = run(sc.system, sc.duration, sc.record, sc.numerics)
+    hertz = str(st.get("hertz", "equivalent"))
+    g = geometry_of(cal, rt)
+    out = {}
+    hashes = []
+    for with_ring in (True, False):
+        spec = sphere_on_tube_spec(g if with_ring else None, table[st["material"]],
+                                   float(st["diameter"]) / 2, table[c["material"]], a / 2,
+                                   hertz)
+        sc_map = {
+            "name": f"ch4_hc validation ({'with' if with_ring else 'without'} ring)",
+            "particles": [{"shape": "hollow_cylinder", "material": c["material"],
+                           "diameter": a, "length": length, "thickness": a / 2 / rt,
+                           "count": count, "mass": float(c["particle_mass"]),
+                           "contact": law}],
+            "striker": {"shape": "sphere", "material": st["material"],
+                        "diameter": float(st["diameter"]), "mass": float(st["mass"]),
+                        "velocity": float(st["velocity"]), "contact": spec},
+            "end": {"type": "wall", "material": "rigid", "contact": wall},
+            "duration": float(c["duration"]),
+            "record": {"contacts": [0, *sensors], "series": ["contact_force"],
+                       "interval": float(c["record_interval"])},
+        }
+        sc = build_scene(sc_map, table)
+        out[with_ring] = run(sc.system, sc.duration, sc.record, sc.numerics)
+        hashes.append(sc.hash)
+    res, bare = out[True], out[False]
+    t = res.time
+    tb = bare.time
+    Fb = np.stack([np.interp(t, tb, bare.contact_force[:, k])
+                   for k in range(bare.contact_force.shape[1])], axis=1)
     ds = xr.Dataset(
-        {"contact_force": (("time", "sensor"), res.contact_force,
-                           {"units": "N", "long_name": "contact force at the film sensor"})},
-        coords={"time": ("time", res.time, {"units": "s"}),
-                "sensor": ("sensor", sensors, {"long_name": "contact k, particles k-k+1"})})
-    ds.attrs.update(study_attrs([res], [sc.hash], "ch4_hc validation"))
-    ds.attrs.update({"r_over_t": rt, "striker_K": hz.K, "velocity": float(st["velocity"])})
+        {"contact_force": (("time", "sensor"), res.contact_force[:, 1:],
+                           {"units": "N", "long_name": "contact force at the film sensor "
+                                                       "(ball with the ring term)"}),
+         "contact_force_no_ring": (("time", "sensor"), Fb[:, 1:],
+                                   {"units": "N", "long_name": "the same without the "
+                                                               "ring term"}),
+         "peak_force": (("sensor",), res.peak_force[1:], {"units": "N", "long_name":
+                        "largest force at the sensor (with the ring term)"}),
+         "peak_force_no_ring": (("sensor",), bare.peak_force[1:], {"units": "N"}),
+         "ring_effect": (("sensor",), bare.peak_force[1:] / res.peak_force[1:] - 1.0,
+                         {"units": "1", "long_name": "peak force without the ring term "
+                                                     "over with it, minus 1"}),
+         "impact_peak": (("ring",), [float(res.peak_force[0]), float(bare.peak_force[0])],
+                         {"units": "N", "long_name": "largest ball-particle 1 force"})},
+        coords={"time": ("time", t, {"units": "s"}),
+                "sensor": ("sensor", sensors, {"long_name": "contact k, particles k-k+1"}),
+                "ring": ["with", "without"]})
+    ds.attrs.update(study_attrs([res, bare], hashes, "ch4_hc validation"))
+    hz = table[st["material"]]
+    ds.attrs.update({"r_over_t": rt, "velocity": float(st["velocity"]),
+                     "striker_material": st["material"], "striker_E": float(hz.E),
+                     "hertz": hertz})
     return ds
 
 
@@ -524,7 +851,8 @@ def stress(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     results, hashes, rows = [], [], []
     for rt, v, mr in progress([tuple(float(x) for x in r) for r in c["cases"]],
                               "ch4_hc stress"):
-        r = _run(cal, c, mat, rt, int(c["count"]), v, mr, "tabulated", results, hashes)
+        r = _run(cal, c, mat, rt, int(c["count"]), v, mr, "tabulated", results, hashes,
+                 materials=materials)
         res = results[-1]
         F_peak = float(np.max(res.contact_force[:, :-1]))  # links between bodies
         g = geometry_of(cal, rt)
@@ -554,6 +882,7 @@ def stress(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         coords={"case": np.arange(len(rows))})
     ds.attrs.update(study_attrs(results, hashes, "ch4_hc stress"))
     ds.attrs["yield_stress"] = Y
+    ds.attrs["impactor"] = impactor_label(impactor_of(c, materials))
     return ds
 
 
@@ -574,10 +903,10 @@ def gravity(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     results, hashes, out = [], [], {}
     for on in (False, True):
         sc_map, m = chain_scene(cal, c, mat, rt, count, v, 1.0, "tabulated",
-                                _duration(c, count))
+                                _duration(c, count), materials=materials)
         if on:
             sc_map["gravity"] = {"g": float(c["g"]), "angle_deg": 90.0, "relaxed": True}
-        sc = build_scene(sc_map)
+        sc = build_scene(sc_map, materials)
         res = run(sc.system, sc.duration, sc.record, sc.numerics)
         results.append(res)
         hashes.append(sc.hash)
@@ -610,5 +939,6 @@ def gravity(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 "time": ("time", tc, {"units": "s"})})
     ds.attrs.update(study_attrs(results, hashes, "ch4_hc gravity"))
     ds.attrs.update({"r_over_t": rt, "velocity": v, "count": count,
-                     "report_up_to": count - 4})
+                     "report_up_to": count - 4,
+                     "impactor": impactor_label(impactor_of(c, materials))})
     return ds
