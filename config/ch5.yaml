@@ -40,6 +40,13 @@ ch5:
     type2: {layers: 1, mass: [1, 2, 4, 6, 8, 10, 12, 15], modulus: [1, 2, 5, 10, 15, 20,
                                                                    25, 30],
             r_over_t: [3, 4, 5, 6]}
+    # The other reading of the outer parts (studies/ch5.py): solid brass (t1,3 = R), the
+    # tuning part's R/t = the thickness ratio itself; Fig. 46(b) over the text's
+    # 1.33-5.33 and Fig. 48(b) at ratios 1.33, 1.67, 2 (calibrated in
+    # tubes_brass_solid_outer and tubes_brass)
+    thickness_solid: {layers: 1, outer: solid, r_over_t: [1.33, 1.67, 2, 2.67, 4, 5.33]}
+    type2_solid: {layers: 1, outer: solid, mass: [1, 2, 4, 6, 8, 10, 12, 15],
+                  modulus: [1, 2, 5, 10, 15, 20, 25, 30], r_over_t: [1.33, 1.67, 2]}
     # Fig. 50: two-layer chains, single strategies
     two_mass: {layers: 2, mass: [1, 2, 3, 4, 5, 6, 8, 10, 12, 15]}
     two_modulus: {layers: 2, modulus: [1, 2, 3, 5, 7, 10, 15, 20, 30, 50, 70, 90]}
@@ -68,6 +75,9 @@ ch5:
       modulus10: {modulus: 10}
       thickness2.67: {r_over_t: 8}
       type2: {mass: 2, modulus: 5, r_over_t: 4}
+      # the same two in the solid reading of the outer parts (t1,3 = R)
+      thickness2.67_solid: {r_over_t: 2.67, outer: solid}
+      type2_solid: {mass: 2, modulus: 5, r_over_t: 1.33, outer: solid}
       two_mass5: {layers: 2, mass: 5}
       two_modulus10: {layers: 2, modulus: 10}
       two_thickness1.33: {layers: 2, r_over_t: 4}
@@ -88,6 +98,7 @@ ch5:
   experiments:
     striker: {material: steel_ch5, diameter: 0.01905, velocity: 0.53, law: elliptical}
     thickness: 3.175e-3     # t1,3 of the hollow configurations; not stated, the FE's
+    outer: [tube, solid]    # readings of the hollow outer parts: t1,3 above, or solid
     duration: 1.2e-3
     configurations:
       "1": {launching: steel_ch5, tuning: al_ch5, counts: [6, 6, 5], friction: 0.05}

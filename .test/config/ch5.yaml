@@ -22,6 +22,8 @@ ch5:
     mass_thickness: {layers: 1, mass: [1, 15], r_over_t: [3, 6]}
     modulus_thickness: {layers: 1, modulus: [1, 30], r_over_t: [3, 6]}
     type2: {layers: 1, mass: [2, 10], modulus: [5, 20], r_over_t: [4, 6]}
+    thickness_solid: {layers: 1, outer: solid, r_over_t: [1.33, 2.67]}
+    type2_solid: {layers: 1, outer: solid, mass: [2, 10], modulus: [5, 20], r_over_t: [1.33, 2]}
     two_mass: {layers: 2, mass: [1, 5]}
     two_modulus: {layers: 2, modulus: [1, 10, 30]}
     two_thickness: {layers: 2, r_over_t: [3, 6]}
@@ -34,6 +36,7 @@ ch5:
     cases:
       mass4: {mass: 4}
       type2: {mass: 2, modulus: 5, r_over_t: 4}
+      type2_solid: {mass: 2, modulus: 5, r_over_t: 1.33, outer: solid}
       two_thickness2.67: {layers: 2, r_over_t: 8}
   striker:
     laws: [elliptical, equivalent, palmgren]
@@ -44,6 +47,7 @@ ch5:
   experiments:
     striker: {material: steel_ch5, diameter: 0.01905, velocity: 0.53, law: elliptical}
     thickness: 3.175e-3
+    outer: [tube, solid]
     duration: 1.2e-3
     configurations:
       "1": {launching: steel_ch5, tuning: al_ch5, counts: [6, 6, 5], friction: 0.05}

@@ -169,6 +169,52 @@ def test_hollow_chain_uses_the_calibration_and_conserves_energy(tubes):
         ch5.sweep(_cfg(r_over_t=[8.0]), TABLE, inputs=[tubes])
 
 
+def test_solid_outer_reading_puts_palmgren_halves_in_series_with_the_tubes(tubes):
+    """The solid reading of the outer parts (t1,3 = R): the outer links are Palmgren's,
+    the two interfaces the solid's Palmgren half in series with the tube's half
+    compression; at the interface's force the approach is the sum of the two halves
+    (to round-off), and the chain conserves energy."""
+    case = ch5.Case(1, 1.0, 1.0, 3.0, "solid")
+    sc = build_scene(ch5.case_scene(case, {"chain": CHAIN}, TABLE, ch5.Tubes([tubes]),
+                                    2e-3), TABLE)
+    s = sc.system
+    assert s.law(1).kind == "palmgren"             # inside the launching part
+    law = s.law(10)                                # launching -> tuning interface
+    assert law.kind == "series" and s.law(20).kind == "series"
+    assert s.law(15).kind == "tabulated"           # inside the tuning part
+    k, n = ch5.palmgren_half(BRASS, CHAIN["length"])
+    pair = C.palmgren_cylinders(BRASS, BRASS, CHAIN["length"])
+    g = tubes.sel(geometry="R/t=3")
+    F = float(g.force.values[4])
+    half_solid = 0.5 * (F / pair.K) ** (9 / 10)
+    assert (F / k) ** (1 / n) == pytest.approx(half_solid, rel=1e-12)
+    assert law.overlap_for_force(F) == pytest.approx(half_solid + float(g.w.values[4]),
+                                                     rel=1e-12)
+    ds = ch5.sweep(_cfg(r_over_t=[3.0], outer="solid"), TABLE, inputs=[tubes])
+    assert float(ds.energy_error.max()) < 1e-6
+    assert float(ds.thickness.values[0]) == 3.0    # t1,3/t2 = R/t2 in this reading
+    with pytest.raises(SceneError, match=r"outer"):
+        ch5.map_cases({"layers": 1, "mass": [1.0], "outer": "solid"}, "maps.x")
+
+
+def test_speed_bound_is_the_long_wave_speed_of_the_stiffest_state():
+    """A linear chain: the bound a sqrt(k/m) is its long-wave (fastest) speed, and the
+    DEM pulse travels below it."""
+    k, m, a = 2.0e7, 0.01, 0.02
+    sc = build_scene({"particles": [{"shape": "sphere", "material": "brass_ch5",
+                                     "diameter": a, "count": 30, "mass": m,
+                                     "contact": {"k": k, "n": 1.0}}],
+                      "striker": {"shape": "sphere", "material": "brass_ch5",
+                                  "diameter": a, "mass": m, "velocity": 0.1,
+                                  "contact": {"k": k, "n": 1.0}},
+                      "end": {"type": "free"}, "duration": 2e-3}, TABLE)
+    res = run(sc.system, sc.duration, Record(links=None, bodies=(),
+                                             fields=("contact_force",)), sc.numerics)
+    bound, F_max = ch5.speed_bound(res, list(range(1, 10)), a)
+    assert bound == pytest.approx(a * math.sqrt(k / m), rel=1e-9)
+    assert F_max > 0
+
+
 def test_check_config_names_the_key():
     fam = {"tubes_brass": {"kind": "tube", "material": "brass_ch5", "r_over_t": [3, 4]}}
     cfg = {"chain": CHAIN, "maps": {"t": {"layers": 1, "r_over_t": [3, 5]}}}

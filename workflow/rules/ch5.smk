@@ -9,7 +9,8 @@ from granular.studies import ch5 as _ch5
 check_target("ch5", _ch5)
 
 _CH5 = config["ch5"]
-_BRASS = ["contact_laws/tubes_brass", "contact_laws/tubes_brass_thin"]
+_BRASS = ["contact_laws/tubes_brass", "contact_laws/tubes_brass_thin",
+          "contact_laws/tubes_brass_solid_outer"]
 _CHUNKS = {m: int(spec.get("chunks", _CH5["chain"]["chunks"]))
            for m, spec in _CH5["maps"].items()}
 
@@ -51,15 +52,17 @@ target(
         "examples": Study(merged_cfg("ch5", "chain", "examples"), inputs=_BRASS),
         "striker": Study(merged_cfg("ch5", "chain", "striker"), inputs=_BRASS),
         "experiments": Study(_EXP, inputs=["contact_laws/tubes_steel_ch5",
-                                           "contact_laws/tubes_al_ch5"], materials=_EXP_MATS),
+                                           "contact_laws/tubes_al_ch5",
+                                           "contact_laws/tubes_al_ch5_solid_outer"],
+                             materials=_EXP_MATS),
     },
     figures={
         "fig43": _fig(["experiments"], 43, "S"),
         "fig44": _fig(["examples", "mass"], 44, paper=True),
         "fig45": _fig(["examples", "modulus"], 45, paper=True),
-        "fig46": _fig(["examples", "thickness"], 46, paper=True),
+        "fig46": _fig(["examples", "thickness", "thickness_solid"], 46, paper=True),
         "fig47": _fig(["mass_modulus", "mass_thickness", "modulus_thickness"], 47),
-        "fig48": _fig(["examples", "type2"], 48, paper=True),
+        "fig48": _fig(["examples", "type2", "type2_solid"], 48, paper=True),
         "fig49": _fig(["examples"], 49),
         "fig50": _fig(["two_mass", "two_modulus", "two_thickness"], 50),
         "fig51": _fig(["two_mass_modulus", "two_mass_thickness", "two_modulus_thickness"],
@@ -69,13 +72,16 @@ target(
     tables={
         "table9": Table([], args=[_CH5["experiments"], _EXP_MATS]),
         "table10": Table(["experiments"], paper=True),
+        "readings": Table(["examples", "thickness", "thickness_solid", "type2", "type2_solid",
+                           "experiments"], func="table_readings", paper=True),
         "striker": Table(["striker"], func="table_striker", paper=True),
         "batches": Table(list(_CH5["maps"]), func="table_batches"),
         "summary": Table(["mass", "modulus", "thickness", "type2", "two_mass_modulus",
                           "two_mass_thickness", "two_modulus_thickness", "striker"],
                          func="table_summary", paper=True),
     },
-    values=Values(["mass", "modulus", "thickness", "type2", "two_mass", "two_modulus",
+    values=Values(["mass", "modulus", "thickness", "type2", "thickness_solid", "type2_solid",
+                   "two_mass", "two_modulus",
                    "two_mass_modulus", "two_mass_thickness", "two_modulus_thickness", "ashby",
                    "examples", "striker", "experiments"], kwargs={"classes": _CLASSES}),
     paper=paper_values_of("ch5"),

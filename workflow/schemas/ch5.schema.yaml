@@ -13,6 +13,7 @@ definitions:
       mass: {$ref: "#/definitions/ratios"}
       modulus: {$ref: "#/definitions/ratios"}
       r_over_t: {$ref: "#/definitions/rts"}
+      outer: {enum: [tube, solid]}
       chunks: {type: integer, minimum: 1, maximum: 1000}
     required: [layers]
     additionalProperties: false
@@ -23,6 +24,7 @@ definitions:
       mass: {type: number, minimum: 0.01}
       modulus: {type: number, minimum: 0.01}
       r_over_t: {type: number, minimum: 1, maximum: 100}
+      outer: {enum: [tube, solid]}
       duration: {$ref: "#/definitions/positive"}
     additionalProperties: false
   probes:
@@ -83,6 +85,7 @@ properties:
     properties:
       striker: {$ref: "#/definitions/striker"}
       thickness: {$ref: "#/definitions/positive"}
+      outer: {type: array, items: {enum: [tube, solid]}, minItems: 1, uniqueItems: true}
       duration: {$ref: "#/definitions/positive"}
       configurations:
         type: object

@@ -19,6 +19,7 @@ from granular.figures.plotting import panel_title, plt, save, write_table
 
 __all__ = ["fig43", "fig44", "fig45", "fig46", "fig47", "fig48", "fig49", "fig50", "fig51",
            "fig52", "table9", "table10", "table_striker", "table_batches", "table_summary",
+           "table_readings",
            "values", "headline", "grid"]
 
 MODEL = "DEM: brass cylinders, Palmgren / FE tube law, elliptical-Hertz sphere striker"
@@ -126,11 +127,38 @@ def fig45(ex: xr.Dataset, sweep: xr.Dataset, stem: str | Path, paper: dict | Non
             ("ch5.modulus_limit", 90.0, "limit near 90"), log=True)
 
 
-def fig46(ex: xr.Dataset, sweep: xr.Dataset, stem: str | Path, paper: dict | None = None
-          ) -> None:
-    """Fig. 46: thickness mismatch; (a) force map at t1,3/t2 = 2.67, (b) alpha_c."""
-    _single(ex, sweep, stem, paper, "thickness2.67", "thickness", "t1,3 / t2",
-            "t1,3/t2 = 2.67 (R/t 3 and 8)", ("ch5.thickness_2.67", 8.0 / 3.0, "at 2.67"))
+def fig46(ex: xr.Dataset, sweep: xr.Dataset, solid: xr.Dataset, stem: str | Path,
+          paper: dict | None = None) -> None:
+    """Fig. 46: thickness mismatch in both readings of the outer parts; (a) force map
+    at t1,3/t2 = 2.67 with R/t = 3 outer tubes (and (a') with solid ones where the
+    examples hold it), (b) alpha_c over the ratio, both readings."""
+    have_solid = "thickness2.67_solid" in ex.case.values
+    fig = plt.figure(figsize=(10.5, 6.4 if have_solid else 3.6), constrained_layout=True)
+    gs = fig.add_gridspec(2 if have_solid else 1, 2, width_ratios=[1.25, 1])
+    a1 = fig.add_subplot(gs[0, 0])
+    if "thickness2.67" in ex.case.values:
+        _force_map(a1, ex, "thickness2.67", "(a) t1,3/t2 = 2.67, outer R/t 3, tuning R/t 8")
+    if have_solid:
+        _force_map(fig.add_subplot(gs[1, 0]), ex, "thickness2.67_solid",
+                   "(a') t1,3/t2 = 2.67, outer solid, tuning R/t 2.67")
+    a2 = fig.add_subplot(gs[:, 1])
+    for ds, col, mk, lab in ((sweep, "C0", "o-", "outer R/t = 3 tubes (t1,3 = 3.175 mm)"),
+                             (solid, "C2", "D-", "outer solid (t1,3 = R)")):
+        xs = ds.thickness.values
+        o = np.argsort(xs)
+        a2.plot(xs[o], _alpha(ds, "first")[o], mk, color=col, ms=4,
+                label=f"{lab}, first hump")
+        a2.plot(xs[o], _alpha(ds, "max")[o], ":", color=col, lw=1,
+                label=f"{lab}, run maxima")
+    pv = _pv(paper, "ch5.thickness_2.67")
+    if pv is not None:
+        a2.plot([8.0 / 3.0], [pv], "r*", ms=11, label=f"text: {pv:g} at 2.67")
+    a2.set(xlabel="thickness ratio t1,3 / t2", ylabel="compression ratio F3/F1")
+    a2.legend(fontsize=6.5, frameon=False, loc="upper right")
+    panel_title(a2, "(b) alpha_c over the ratio, two readings")
+    fig.suptitle(f"Thickness mismatch; {MODEL}; the solid reading's outer links are "
+                 "Palmgren, its interfaces Palmgren half + tube half in series", fontsize=8)
+    save(fig, stem)
 
 
 def _contour_map(ax, ds: xr.Dataset, x: str, y: str, z: np.ndarray, xlabel: str,
@@ -166,31 +194,41 @@ def fig47(mm: xr.Dataset, mt: xr.Dataset, et: xr.Dataset, stem: str | Path) -> N
     save(fig, stem)
 
 
-def fig48(ex: xr.Dataset, t2: xr.Dataset, stem: str | Path, paper: dict | None = None
-          ) -> None:
-    """Fig. 48: Type II; (a) force map at (2, 5, 1.33) with the two parts' wave speeds,
-    (b) alpha_c over mass and modulus at each thickness ratio."""
-    ths = np.unique(t2.thickness.values)
-    fig = plt.figure(figsize=(13.0, 7.0), constrained_layout=True)
-    gs = fig.add_gridspec(2, max(len(ths), 2))
-    a = fig.add_subplot(gs[0, :])
-    if "type2" in ex.case.values:
-        d = ex.sel(case="type2")
-        _force_map(a, ex, "type2", "(a) m 2, E 5, t 1.33")
-        vl, vr = _pv(paper, "ch5.type2.v_launch"), _pv(paper, "ch5.type2.v_receive")
-        a.text(0.99, 0.04, f"wave speed, launching part {float(d.v_launch):.1f} m/s"
-               + (f" (text {vl:g})" if vl else "") + f"; receiving part "
-               f"{float(d.v_receive):.1f} m/s" + (f" (text {vr:g})" if vr else ""),
-               transform=a.transAxes, ha="right", va="bottom", color="w", fontsize=7)
-    z = _alpha(t2)
-    for k, th in enumerate(ths):
-        ax = fig.add_subplot(gs[1, k])
-        sub = t2.isel(member=np.flatnonzero(np.isclose(t2.thickness.values, th)))
-        _contour_map(ax, sub, "mass", "modulus", z[np.isclose(t2.thickness.values, th)],
-                     "m1,3 / m2", "E1,3 / E2", f"(b{k + 1}) t1,3/t2 = {th:.2f}")
-    ref = _pv(paper, "ch5.type2.alpha_10_20_2")
-    fig.suptitle(f"Type II coupling; {MODEL}" + (f"; text: alpha_c = {ref:g} at m 10, "
-                                                 "E 20, t 2" if ref else ""), fontsize=8)
+def fig48(ex: xr.Dataset, t2: xr.Dataset, t2s: xr.Dataset, stem: str | Path,
+          paper: dict | None = None) -> None:
+    """Fig. 48: Type II in both readings of the outer parts; (a) force maps at (2, 5,
+    1.33) with the two parts' wave speeds and the bound a sqrt(k_max/m), (b) alpha_c
+    over mass and modulus at each thickness ratio, one row per reading."""
+    vl, vr = _pv(paper, "ch5.type2.v_launch"), _pv(paper, "ch5.type2.v_receive")
+    rows = [(t2, "type2", "outer R/t 3 tubes"), (t2s, "type2_solid", "outer solid")]
+    ncol = max(max(len(np.unique(d.thickness.values)) for d, _, _ in rows), 2)
+    fig = plt.figure(figsize=(3.4 * ncol + 1.0, 11.5), constrained_layout=True)
+    gs = fig.add_gridspec(4, ncol)
+    z_ref = _pv(paper, "ch5.type2.alpha_10_20_2")
+    for r, (ds, case, label) in enumerate(rows):
+        tick = "" if r == 0 else "'"
+        a = fig.add_subplot(gs[2 * r, :])
+        if case in ex.case.values:
+            d = ex.sel(case=case)
+            _force_map(a, ex, case, f"(a{tick}) m 2, E 5, t 1.33, {label}")
+            a.text(0.99, 0.04, f"wave speed, launching part {float(d.v_launch):.1f} m/s "
+                   f"(bound {float(d.v_bound_launch):.0f})" + (f", text {vl:g}" if vl else "")
+                   + f"; receiving part {float(d.v_receive):.1f} m/s (bound "
+                   f"{float(d.v_bound_receive):.0f})" + (f", text {vr:g}" if vr else ""),
+                   transform=a.transAxes, ha="right", va="bottom", color="w", fontsize=7)
+        else:
+            a.set_axis_off()
+        z = _alpha(ds)
+        ths = np.unique(ds.thickness.values)
+        for k, th in enumerate(ths):
+            ax = fig.add_subplot(gs[2 * r + 1, k])
+            sel = np.isclose(ds.thickness.values, th)
+            sub = ds.isel(member=np.flatnonzero(sel))
+            _contour_map(ax, sub, "mass", "modulus", z[sel], "m1,3 / m2", "E1,3 / E2",
+                         f"(b{tick}{k + 1}) t1,3/t2 = {th:.2f}, {label}")
+    fig.suptitle(f"Type II coupling; {MODEL}; bound: a sqrt(k_max/m) at the part's largest "
+                 "force" + (f"; text: alpha_c = {z_ref:g} at m 10, E 20, t 2" if z_ref
+                            else ""), fontsize=8)
     save(fig, stem)
 
 
@@ -352,6 +390,10 @@ def table10(exp: xr.Dataset, stem: str | Path, paper: dict | None = None) -> pd.
             "alpha_c DEM, film sensors (first humps)": float(d.alpha_c),
             "alpha_c DEM, run maxima": float(d.alpha_c_max),
             "alpha_c DEM, sensor particles 2 and 14": float(d.alpha_c_particle),
+            **({"alpha_c DEM, outer parts solid": float(d.alpha_c_outer_solid),
+                "solid reading": str(d.alpha_c_outer_solid_note.values)}
+               if "alpha_c_outer_solid" in exp else {}),
+            "alpha_c DEM, first local maxima": float(d.alpha_c_first_max),
             "text: simulation (FE)": _pv(paper, f"ch5.t10.sim.{c}"),
             "text: experiment": _pv(paper, f"ch5.t10.exp.{c}"),
             "links beyond calibration": int(d.links_beyond_range),
@@ -359,8 +401,63 @@ def table10(exp: xr.Dataset, stem: str | Path, paper: dict | None = None) -> pd.
     note = (f"{MODEL.replace('brass', 'steel/Al/nylon')}; steel sphere at 0.53 m/s, guide "
             "friction f m g. Film sensors sit between particles 1-2 and 13-14 (sec. "
             "5.1.4), so what they read is the contact force itself; the sensor-particle "
-            "column shows what an instrumented particle (App. D) would read instead.")
+            "column shows what an instrumented particle (App. D) would read instead. "
+            "Outer parts solid: the other reading of the hollow configurations' t1,3 "
+            "(t1,3 = R, Table 9 calls them hollow); first local maxima: the other "
+            "reading of the first peak.")
     return write_table(pd.DataFrame(rows), stem, note)
+
+
+def table_readings(ex: xr.Dataset, th: xr.Dataset, ths: xr.Dataset, t2: xr.Dataset,
+                   t2s: xr.Dataset, exp: xr.Dataset, stem: str | Path,
+                   paper: dict | None = None) -> pd.DataFrame:
+    """The thickness strategy and Type II under both readings of the outer parts, the
+    Type II wave speeds beside the bound a sqrt(k_max/m)."""
+    rows = []
+
+    def add(what, tube, solid, key=None, note=""):
+        rows.append({"quantity": what, "outer R/t 3 tubes (t1,3 = 3.175 mm)": tube,
+                     "outer solid (t1,3 = R)": solid, "text": _pv(paper, key or ""),
+                     "note": note})
+
+    def case(name, var):
+        return float(ex[var].sel(case=name)) if name in ex.case.values else float("nan")
+
+    for var, key, what in (("v_launch", "ch5.type2.v_launch", "launching part"),
+                           ("v_receive", "ch5.type2.v_receive", "receiving part")):
+        part = var.split("_")[1]
+        add(f"Type II (2, 5, 1.33) wave speed, {what} (m/s)", case("type2", var),
+            case("type2_solid", var), key, "first-hump peaks of the speed probes")
+        add(f"  bound a sqrt(k_max/m), {what} (m/s)", case("type2", f"v_bound_{part}"),
+            case("type2_solid", f"v_bound_{part}"), None,
+            "the fastest wave the part can carry at its largest force "
+            f"({case('type2', f'F_max_{part}'):.0f} N tubes, "
+            f"{case('type2_solid', f'F_max_{part}'):.0f} N solid)")
+    for ds_t, ds_s, key, what, axes_t, axes_s in (
+            (th, ths, "ch5.thickness_2.67", "alpha_c at t1,3/t2 = 2.67",
+             {"r_over_t": 8.0}, {"r_over_t": 2.67}),
+            (t2, t2s, "ch5.type2.alpha_10_20_2", "Type II alpha_c at (10, 20, 2)",
+             {"mass": 10.0, "modulus": 20.0, "r_over_t": 6.0},
+             {"mass": 10.0, "modulus": 20.0, "r_over_t": 2.0})):
+        vals = []
+        for ds, axes in ((ds_t, axes_t), (ds_s, axes_s)):
+            try:
+                vals.append(float(_alpha(ds)[_at(ds, **axes)]))
+            except KeyError:
+                vals.append(float("nan"))
+        add(what, *vals, key)
+    for c in exp.configuration.values:
+        d = exp.sel(configuration=c)
+        add(f"Table 10 configuration {c}", float(d.alpha_c),
+            float(d.alpha_c_outer_solid) if "alpha_c_outer_solid" in exp else float("nan"),
+            f"ch5.t10.sim.{c}",
+            str(d.alpha_c_outer_solid_note.values) if "alpha_c_outer_solid" in exp else "")
+    return write_table(pd.DataFrame(rows), stem,
+                       f"{MODEL}. The text fixes t1,3 = 3.175 mm (R/t = 3) for the thickness "
+                       "strategy and Type II (sec. 5.1.2); the solid reading (t1,3 = R) is "
+                       "what its Type II wave speeds point to. Bound: a chain of masses m "
+                       "on links of tangent stiffness at most k_max (over the forces the "
+                       "part met) carries no wave faster than a sqrt(k_max/m).")
 
 
 STRIKER_IDS = {"mass15": "ch5.mass_saturation", "modulus90": "ch5.modulus_limit",
@@ -435,8 +532,9 @@ def _spread(st: xr.Dataset, case: str) -> str:
 
 def headline(mass: xr.Dataset, mod: xr.Dataset, th: xr.Dataset, t2: xr.Dataset,
              two_mm: xr.Dataset, two_mt: xr.Dataset, two_et: xr.Dataset,
-             st: xr.Dataset) -> dict:
-    """The numeric ch5 ids the maps give (each with how it was read)."""
+             st: xr.Dataset, which: str = "first") -> dict:
+    """The numeric ch5 ids the maps give (each with how it was read); ``which``:
+    ``first`` (the first humps' maxima) or ``first_max`` (their first local maxima)."""
     out: dict = {}
     for ds, key, axes, case, what in (
             (mass, "ch5.mass_saturation", {"mass": 15.0}, "mass15", "at m ratio 15"),
@@ -447,20 +545,20 @@ def headline(mass: xr.Dataset, mod: xr.Dataset, th: xr.Dataset, t2: xr.Dataset,
             k = _at(ds, **axes)
         except KeyError:
             continue
-        a = _alpha(ds)
+        a = _alpha(ds, which)
         out[key] = {"value": float(a[k]),
                     "note": f"{MODEL}, {what}; over the sweep {a.min():.3f}-{a.max():.3f}"
                             + _spread(st, case)}
     try:
         k = _at(t2, mass=10.0, modulus=20.0, r_over_t=6.0)
-        out["ch5.type2.alpha_10_20_2"] = {"value": float(_alpha(t2)[k]),
+        out["ch5.type2.alpha_10_20_2"] = {"value": float(_alpha(t2, which)[k]),
                                           "note": MODEL + _spread(st, "type2_10_20_2")}
     except KeyError:
         pass
     for ds, key in ((two_mm, "ch5.two_layer.mass_modulus"),
                     (two_mt, "ch5.two_layer.mass_thickness"),
                     (two_et, "ch5.two_layer.modulus_thickness")):
-        a = _alpha(ds, "first", "alpha_total")
+        a = _alpha(ds, which, "alpha_total")
         k = int(np.nanargmin(a))
         out[key] = {"value": float(a[k]),
                     "note": f"{MODEL}: lowest F5/F1 over the map, at m {float(ds.mass[k]):g}, "
@@ -469,18 +567,52 @@ def headline(mass: xr.Dataset, mod: xr.Dataset, th: xr.Dataset, t2: xr.Dataset,
     return out
 
 
+SOLID_NOTE = ("outer parts solid brass (t1,3 = R; the tuning tubes at R/t2 = the "
+              "thickness ratio), the reading the text's Type II speeds point to; not the "
+              "figures' default, which takes the text's t1,3 = 3.175 mm (R/t = 3)")
+FIRST_MAX_NOTE = ("each hump's first local maximum instead of its maximum above the "
+                  "threshold (the figures' reading)")
+
+
 def values(mass: xr.Dataset, mod: xr.Dataset, th: xr.Dataset, t2: xr.Dataset,
+           ths: xr.Dataset, t2s: xr.Dataset,
            two_m: xr.Dataset, two_e: xr.Dataset, two_mm: xr.Dataset, two_mt: xr.Dataset,
            two_et: xr.Dataset, ash: xr.Dataset, ex: xr.Dataset, st: xr.Dataset,
            exp: xr.Dataset, classes: list[dict]) -> dict:
-    """Pipeline values for the ch5 ids of config/paper_values.yaml."""
+    """Pipeline values for the ch5 ids of config/paper_values.yaml; routes
+    ``@solid_outer`` (the other reading of t1,3) and ``@first_max`` (the other reading
+    of the first peak) beside the figures' default."""
     out = headline(mass, mod, th, t2, two_mm, two_mt, two_et, st)
+    for key, v in headline(mass, mod, th, t2, two_mm, two_mt, two_et, st,
+                           "first_max").items():
+        out[f"{key}@first_max"] = {"value": v["value"],
+                                   "note": f"{v['note']}; {FIRST_MAX_NOTE}"}
+    for ds, key, axes in ((ths, "ch5.thickness_2.67", {"r_over_t": 2.67}),
+                          (t2s, "ch5.type2.alpha_10_20_2",
+                           {"mass": 10.0, "modulus": 20.0, "r_over_t": 2.0})):
+        try:
+            k = _at(ds, **axes)
+        except KeyError:
+            continue
+        out[f"{key}@solid_outer"] = {"value": float(_alpha(ds)[k]),
+                                     "note": f"{MODEL}; {SOLID_NOTE}"}
     for c in exp.configuration.values:
         a = float(exp.alpha_c.sel(configuration=c))
         note = (f"DEM, film-sensor contacts 1 and 13, first humps (sensor particles: "
                 f"{float(exp.alpha_c_particle.sel(configuration=c)):.3f})")
         out[f"ch5.t10.sim.{c}"] = {"value": a, "note": note}
         out[f"ch5.t10.exp.{c}"] = {"value": a, "note": note}
+        fm = float(exp.alpha_c_first_max.sel(configuration=c))
+        for kind in ("sim", "exp"):
+            out[f"ch5.t10.{kind}.{c}@first_max"] = {
+                "value": fm, "note": f"DEM, film-sensor contacts 1 and 13; {FIRST_MAX_NOTE}"}
+            if "alpha_c_outer_solid" in exp and float(exp.thickness_ratio.sel(
+                    configuration=c)) != 1.0:
+                why = str(exp.alpha_c_outer_solid_note.sel(configuration=c).values)
+                out[f"ch5.t10.{kind}.{c}@solid_outer"] = {
+                    "value": float(exp.alpha_c_outer_solid.sel(configuration=c)),
+                    "note": f"DEM, outer parts solid steel (t1,3 = R; Table 9 calls them "
+                            f"hollow): {why}"}
     if "type2" in ex.case.values:
         d = ex.sel(case="type2")
         out["ch5.type2.v_launch"] = {"value": float(d.v_launch),
@@ -489,6 +621,20 @@ def values(mass: xr.Dataset, mod: xr.Dataset, th: xr.Dataset, t2: xr.Dataset,
         out["ch5.type2.v_receive"] = {"value": float(d.v_receive),
                                       "note": f"{MODEL}: contacts "
                                               f"{ex.attrs['speed_probes_receiving']}"}
+        for part in ("launch", "receive"):
+            out[f"ch5.type2.v_{part}"]["note"] += (
+                f"; outer R/t = 3 tubes, whose fastest wave at the run's forces is "
+                f"{float(d[f'v_bound_{part}']):.0f} m/s (a sqrt(k_max/m))")
+            out[f"ch5.type2.v_{part}@first_max"] = {
+                "value": float(d[f"v_{part}_first_max"]),
+                "note": f"{MODEL}; {FIRST_MAX_NOTE}"}
+    if "type2_solid" in ex.case.values:
+        d = ex.sel(case="type2_solid")
+        for part in ("launch", "receive"):
+            out[f"ch5.type2.v_{part}@solid_outer"] = {
+                "value": float(d[f"v_{part}"]),
+                "note": f"{MODEL}; {SOLID_NOTE}; bound a sqrt(k_max/m) "
+                        f"{float(d[f'v_bound_{part}']):.0f} m/s"}
     # trends
     a1, a2 = _alpha(two_m, "first", "alpha_c1"), _alpha(two_m, "first", "alpha_c2")
     sel = two_m.mass.values >= 2

@@ -15,6 +15,17 @@ Contacts
   (:func:`granular.mechanics.calibrated.series_spec`), so the interfaces between a
   thick and a thin tube, or a stiff and a soft one, need no extra model. A softer
   tuning part scales its curve by ``E2/E_b`` (exact at equal Poisson ratio).
+* **Two readings of the outer parts** of the thickness strategy and of Type II (a
+  map's or case's ``outer``): ``tube`` (the text's ``t1,3 = 3.175 mm``, sec. 5.1.2:
+  R/t = 3 tubes, the tuning part at ``t2 = t1,3 / ratio``) and ``solid`` (``t1,3 =
+  R``, solid brass cylinders, the tuning part at ``R/t2 = ratio``): the text's Type II
+  wave speeds (1245.2 and 1322.8 m/s, sec. 5.3.1) are those of a solid brass chain.
+  In the solid reading the outer parts touch by Palmgren's law as the mass and
+  modulus chains do, and the link between a solid and a hollow cylinder is the
+  solid's Palmgren half approach in series with the tube's half compression (the
+  ``series`` law, :func:`granular.mechanics.calibrated.series_law_spec`). For a
+  ``solid`` map the ``r_over_t`` axis is the tuning part's R/t, which is the
+  thickness ratio itself.
 * The striker (sphere on the side of a cylinder): an elliptical Hertz contact, exact
   (:func:`granular.laws.contact.elliptical_hertz_coefficient`); the chain's study
   :func:`striker` gives alpha_c under the equivalent-radius Hertz law and a Palmgren
@@ -66,9 +77,9 @@ from granular.core.settings import Record
 from granular.io.dataset import git_commit
 from granular.laws import contact as C
 from granular.measures import waves
-from granular.measures.humps import first_hump
+from granular.measures.humps import first_hump, reading
 from granular.measures.instrument import sensor_particle_force
-from granular.mechanics.calibrated import series_spec
+from granular.mechanics.calibrated import series_law_spec, series_spec
 from granular.numerics.batch import run_batch
 from granular.numerics.integrate import run
 from granular.scene import build_scene
@@ -96,12 +107,17 @@ class Case:
     r_over_t : float or None
         R/t of the tuning parts' tubes (None: solid chain). The thickness ratio
         ``t1,3/t2`` is ``r_over_t / (R/t1,3)``.
+    outer : {"tube", "solid"}
+        The outer parts of a hollow chain: tubes of ``t1,3`` (the chain's
+        ``thickness``) or solid cylinders (``t1,3 = R``; then ``t1,3/t2 =
+        r_over_t``).
     """
 
     layers: int = 1
     mass: float = 1.0
     modulus: float = 1.0
     r_over_t: float | None = None
+    outer: str = "tube"
 
 
 def _ratio(x, key: str, lo: float = 0.01, hi: float = 1.0e6) -> float:
@@ -118,11 +134,13 @@ def map_cases(spec: dict, key: str) -> list[Case]:
     """The members of one map: the product of its axes.
 
     ``spec``: ``layers`` (1 or 2) and any of ``mass``, ``modulus``, ``r_over_t`` (lists;
-    a missing axis is 1, or solid for ``r_over_t``).
+    a missing axis is 1, or solid for ``r_over_t``), and ``outer`` (``tube``, the
+    default, or ``solid``: see :class:`Case`).
     """
     layers = int(spec.get("layers", 1))
     if layers not in (1, 2):
         raise SceneError(f"{key}.layers", f"must be 1 or 2, got {layers}")
+    outer = _outer(spec, key)
     axes = {}
     for name in ("mass", "modulus", "r_over_t"):
         vals = spec.get(name)
@@ -134,8 +152,30 @@ def map_cases(spec: dict, key: str) -> list[Case]:
         hi = 100.0 if name == "r_over_t" else 1.0e6
         lo = 1.0 if name == "r_over_t" else 0.01
         axes[name] = [_ratio(v, f"{key}.{name}[{i}]", lo, hi) for i, v in enumerate(vals)]
-    return [Case(layers, m, e, rt) for m, e, rt in
+    return [Case(layers, m, e, rt, outer) for m, e, rt in
             itertools.product(axes["mass"], axes["modulus"], axes["r_over_t"])]
+
+
+OUTER = ("tube", "solid")
+
+
+def _outer(spec: dict, key: str) -> str:
+    """The ``outer`` reading of a map or case spec (checked)."""
+    outer = spec.get("outer", "tube")
+    if outer not in OUTER:
+        raise SceneError(f"{key}.outer", f"must be one of {list(OUTER)}, got {outer!r}")
+    if outer == "solid" and spec.get("r_over_t") is None:
+        raise SceneError(f"{key}.outer", "outer: solid needs a hollow tuning part "
+                                         "(r_over_t)")
+    return outer
+
+
+def case_of(spec: dict, key: str) -> Case:
+    """One case of the examples or striker studies from its spec."""
+    return Case(int(spec.get("layers", 1)), float(spec.get("mass", 1.0)),
+                float(spec.get("modulus", 1.0)),
+                None if spec.get("r_over_t") is None else float(spec["r_over_t"]),
+                _outer(spec, key))
 
 
 def _rts(spec: dict) -> list[float]:
@@ -186,13 +226,15 @@ def check_config(cfg: dict, materials: dict[str, Material] | None = None,
             raise SceneError(f"{key}.chunks", f"must be in [1, {len(cases)}] (the map's "
                                               f"members), got {n}")
         rts = _rts(spec)
-        for rt in rts + ([rt1] if rts else []):
+        solid = _outer(spec, key) == "solid"
+        for rt in rts + ([rt1] if rts and not solid else []):
             calibrated(brass, rt, f"{key}.r_over_t")
     part = int(chain["part"])
     for study in ("examples", "striker"):
         block = cfg.get(study, {})
         for name, spec in block.get("cases", {}).items():
-            for rt in _rts(spec) + ([rt1] if _rts(spec) else []):
+            solid = _outer(spec, f"{study}.cases.{name}") == "solid"
+            for rt in _rts(spec) + ([rt1] if _rts(spec) and not solid else []):
                 calibrated(brass, rt, f"{study}.cases.{name}.r_over_t")
         for side, probes in block.get("speed_probes", {}).items():
             lo, hi = (1, part - 1) if side == "launching" else (2 * part + 1, 3 * part - 1)
@@ -211,6 +253,12 @@ def check_config(cfg: dict, materials: dict[str, Material] | None = None,
             if c.get("hollow"):
                 calibrated(c["launching"], round(R / t1, 6), key)
                 calibrated(c["tuning"], round(R / t1 * float(c["thickness_ratio"]), 6), key)
+                if "solid" in exp.get("outer", ["tube"]) and float(c["thickness_ratio"]) >= 1:
+                    calibrated(c["tuning"], float(c["thickness_ratio"]), key)
+        for k, o in enumerate(exp.get("outer", ["tube"])):
+            if o not in OUTER:
+                raise SceneError(f"experiments.outer[{k}]", f"must be one of {list(OUTER)}, "
+                                                            f"got {o!r}")
 
 
 # ----------------------------------------------------------------------------- laws
@@ -249,6 +297,14 @@ class Part:
     tube: tuple[xr.Dataset, float] | None = None  # calibration geometry, force scale
 
 
+def palmgren_half(material: Material, length: float) -> tuple[float, float]:
+    """(k, n) of one solid cylinder's half approach in Palmgren's identical pair,
+    ``delta/2 = (F / k)^(1/n)``: ``k = 2^n k_pair``, n = 10/9
+    (:func:`granular.laws.contact.palmgren_cylinders`)."""
+    law = C.palmgren_cylinders(material, material, length)
+    return float(law.K) * 2.0 ** float(law.n), float(law.n)
+
+
 def striker_law(variant: str, sphere: Material, r_sphere: float, part: Material,
                 r_part: float, length: float) -> dict:
     """Scene law ``{k, n}`` of the sphere striker on the first cylinder."""
@@ -285,10 +341,16 @@ def parts_scene(parts: list[Part], chain: dict, striker: dict, sphere: Material,
     idx = 0
     for p, q in zip(parts[:-1], parts[1:], strict=True):
         idx += p.count
-        if p.thickness is not None or q.thickness is not None:
-            if p.tube is None or q.tube is None:
-                raise SceneError("ch5.parts", "a solid and a hollow part cannot touch")
+        if p.thickness is not None and q.thickness is not None:
             contacts.append({"index": idx, **series_spec([p.tube, q.tube])})
+        elif p.thickness is not None or q.thickness is not None:
+            # a solid against a tube: the solid's Palmgren half in series with the
+            # tube's half compression at the common force
+            solid, hollow = (q, p) if p.thickness is not None else (p, q)
+            if hollow.tube is None:
+                raise SceneError("ch5.parts", "a hollow part needs its tube calibration")
+            contacts.append({"index": idx, **series_law_spec(
+                curves=[hollow.tube], power=[palmgren_half(solid.material, length)])})
     end: dict = {"type": "wall", "material": "rigid"}
     if parts[-1].thickness is not None:
         end["contact"] = series_spec([parts[-1].tube])
@@ -328,7 +390,8 @@ def case_parts(case: Case, chain: dict, base: Material, tubes: Tubes) -> list[Pa
         brass = Part(n, base, mb, None)
         tune = Part(n, tuned, mb / case.mass, None)
     else:
-        t1 = float(chain["thickness"])
+        solid = case.outer == "solid"
+        t1 = R if solid else float(chain["thickness"])
         rt1 = R / t1
         t2 = R / case.r_over_t
         mb = base.rho * math.pi * (R**2 - (R - t1) ** 2) * length
@@ -337,7 +400,8 @@ def case_parts(case: Case, chain: dict, base: Material, tubes: Tubes) -> list[Pa
         # the masses equal in the thickness strategy, i.e. at mass ratio 1)
         rho2 = m2 / (math.pi * (R**2 - (R - t2) ** 2) * length)
         tuned = Material("tuning", base.E / case.modulus, rho2, base.nu)
-        brass = Part(n, base, mb, t1, (tubes.geometry(base.name, rt1), 1.0))
+        brass = (Part(n, base, mb, None) if solid else
+                 Part(n, base, mb, t1, (tubes.geometry(base.name, rt1), 1.0)))
         tune = Part(n, tuned, m2, t2, (tubes.geometry(base.name, case.r_over_t),
                                         1.0 / case.modulus))
     return [brass, tune, brass] if case.layers == 1 else [brass, tune, brass, tune, brass]
@@ -359,7 +423,8 @@ def case_scene(case: Case, cfg: dict, table: dict[str, Material], tubes: Tubes,
                                                                           "elliptical"))},
                        sphere, duration, record,
                        name=f"ch5 layers={case.layers} m={case.mass:g} E={case.modulus:g} "
-                            f"R/t={case.r_over_t}")
+                            f"R/t={case.r_over_t}"
+                            + (" outer=solid" if case.outer == "solid" else ""))
 
 
 # ----------------------------------------------------------------------------- measures
@@ -372,9 +437,11 @@ def measure_alpha(res: RunResult, observed: tuple[int, ...], threshold: float) -
 
     Returns ``first``, ``t_first``, ``max`` (arrays over ``observed``), and
     ``alpha_first`` / ``alpha_max``: consecutive ratios ``F_{k+1}/F_k`` then the total
-    ``F_last/F_first`` (one ratio for a single layer).
+    ``F_last/F_first`` (one ratio for a single layer); ``first_max`` and
+    ``alpha_first_max`` the same with each hump's first local maximum (the other
+    reading of the first peak, :mod:`granular.measures.humps`).
     """
-    first, t_first = [], []
+    first, t_first, first_max = [], [], []
     pos = {int(k): j for j, k in enumerate(res.links)}
     for k in observed:
         y = res.contact_force[:, pos[k]]
@@ -386,6 +453,7 @@ def measure_alpha(res: RunResult, observed: tuple[int, ...], threshold: float) -
             raise PulseCut(f"contact {k}: its first hump has not closed at the run's end")
         first.append(h.peak)
         t_first.append(h.t_peak)
+        first_max.append(h.first_max)
     pk = {int(k): float(res.peak_force[j]) for j, k in enumerate(res.links)}
     mx = [pk[k] for k in observed]
 
@@ -393,8 +461,9 @@ def measure_alpha(res: RunResult, observed: tuple[int, ...], threshold: float) -
         r = [F[i + 1] / F[i] for i in range(len(F) - 1)]
         return r if len(F) == 2 else r + [F[-1] / F[0]]
 
-    return {"first": first, "t_first": t_first, "max": mx,
-            "alpha_first": ratios(first), "alpha_max": ratios(mx)}
+    return {"first": first, "t_first": t_first, "max": mx, "first_max": first_max,
+            "alpha_first": ratios(first), "alpha_max": ratios(mx),
+            "alpha_first_max": ratios(first_max)}
 
 
 # ----------------------------------------------------------------------------- sweeps
@@ -599,7 +668,8 @@ def _members_dataset(cases: list[Case], index: list[int], meas: list[dict],
 
     m = ("member",)
     mc, mr = ("member", "contact"), ("member", "ratio")
-    thick = np.array([np.nan if c.r_over_t is None else c.r_over_t / rt1 for c in cases])
+    thick = np.array([np.nan if c.r_over_t is None else
+                      c.r_over_t / (1.0 if c.outer == "solid" else rt1) for c in cases])
     ds = xr.Dataset(
         {
             "F_first": (mc, arr("first"), {"units": "N", "long_name":
@@ -612,6 +682,12 @@ def _members_dataset(cases: list[Case], index: list[int], meas: list[dict],
                                                      "compression ratio of first humps"}),
             "alpha_max": (mr, arr("alpha_max"), {"units": "1", "long_name":
                                                  "compression ratio of run maxima"}),
+            "F_first_max": (mc, arr("first_max"), {"units": "N", "long_name":
+                                                   "first local maximum of the contact's "
+                                                   "first hump"}),
+            "alpha_first_max": (mr, arr("alpha_first_max"),
+                                {"units": "1", "long_name": "compression ratio of the first "
+                                                            "humps' first local maxima"}),
             "energy_error": (m, [r.energy_error for r in results],
                              {"units": "1", "long_name": "relative energy error"}),
             "stability_margin": (m, [r.stability_margin for r in results],
@@ -635,6 +711,7 @@ def _members_dataset(cases: list[Case], index: list[int], meas: list[dict],
         },
     )
     ds.attrs["layers"] = layers
+    ds.attrs["outer"] = cases[0].outer
     return ds
 
 
@@ -681,18 +758,40 @@ def _stack_records(results: list[RunResult]) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _speed(t: np.ndarray, F: np.ndarray, links: np.ndarray, probes, a: float,
-           thr: float) -> float:
+           thr: float, which: str = "hump_max") -> float:
     """Speed between the first-hump peaks of two contacts [m/s]; NaN (logged) where
     the second does not peak later (a part whose pulse breaks up: a precursor below
     the threshold at one probe, above it at the other)."""
     j = [int(np.flatnonzero(links == p)[0]) for p in probes]
-    t1 = first_hump(t, F[:, j[0]], thr).t_peak
-    t2 = first_hump(t, F[:, j[1]], thr).t_peak
+    t1 = reading(first_hump(t, F[:, j[0]], thr), which)[0]
+    t2 = reading(first_hump(t, F[:, j[1]], thr), which)[0]
     try:
         return waves.speed_from_peaks(t1, t2, (probes[1] - probes[0]) * a)
     except ValueError as exc:
         LOG.info("speed between contacts %s not defined: %s", list(probes), exc)
         return float("nan")
+
+
+def speed_bound(res: RunResult, contacts: list[int], a: float) -> tuple[float, float]:
+    """The fastest wave a part of equal particles can carry at the run's forces, and
+    the largest force it met [N].
+
+    Over the part's internal contacts (``contacts``, link k joins bodies k and k + 1)
+    the largest tangent stiffness ``k_max`` of the link law up to the largest force the
+    run put on them; a chain of masses m and springs of at most ``k_max`` carries no
+    wave faster than its long-wave speed ``a sqrt(k_max / m)`` (the linear chain's
+    fastest; a stiffening law's solitary wave runs slower than that at its peak).
+    """
+    s = res.system
+    pos = {int(k): j for j, k in enumerate(res.links)}
+    F_max = float(max(np.nanmax(res.contact_force[:, pos[k]]) for k in contacts))
+    law = s.law(int(contacts[0]))
+    d_top = law.overlap_for_force(F_max)
+    d = np.linspace(0.0, d_top, 4001)
+    F = np.array([law.force(x) for x in d])
+    k_max = float(np.max(np.diff(F) / np.diff(d)))
+    m = float(s.mass[int(contacts[0]) + 1])
+    return a * math.sqrt(k_max / m), F_max
 
 
 def examples(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
@@ -711,9 +810,7 @@ def examples(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     interval = float(cfg["chain"]["record_interval"])
     names, rows, results = [], [], []
     for name, spec in cfg["cases"].items():
-        case = Case(int(spec.get("layers", 1)), float(spec.get("mass", 1.0)),
-                    float(spec.get("modulus", 1.0)),
-                    None if spec.get("r_over_t") is None else float(spec["r_over_t"]))
+        case = case_of(spec, f"ch5.examples.cases.{name}")
         observed = _observed(case.layers, part)
         dur = float(spec.get("duration", _duration(cfg, case.layers)))
         N = part * (2 * case.layers + 1)
@@ -722,10 +819,18 @@ def examples(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                                        links=None)
         pl, pr = cfg["speed_probes"]["launching"], cfg["speed_probes"]["receiving"]
         pr = [p + (N - 3 * part) for p in pr]  # the last part's probes, any layers
+        bl, fl = speed_bound(res, list(range(1, part)), a)
+        br, fr = speed_bound(res, list(range(N - part + 1, N)), a)
         rows.append({**m, "v_launch": _speed(res.time, res.contact_force, res.links, pl, a,
                                              thr),
                      "v_receive": _speed(res.time, res.contact_force, res.links, pr, a,
                                          thr),
+                     "v_launch_first_max": _speed(res.time, res.contact_force, res.links,
+                                                  pl, a, thr, "first_max"),
+                     "v_receive_first_max": _speed(res.time, res.contact_force, res.links,
+                                                   pr, a, thr, "first_max"),
+                     "v_bound_launch": bl, "v_bound_receive": br,
+                     "F_max_launch": fl, "F_max_receive": fr,
                      "case": case})
         results.append(res)
         names.append(name)
@@ -746,10 +851,31 @@ def examples(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                             {"units": "1", "long_name": "compression ratio, first humps"}),
             "alpha_max": (("case", "ratio"), [pad(r["alpha_max"], nr) for r in rows],
                           {"units": "1", "long_name": "compression ratio, run maxima"}),
+            "alpha_first_max": (("case", "ratio"), [pad(r["alpha_first_max"], nr)
+                                                    for r in rows],
+                                {"units": "1", "long_name": "compression ratio, first local "
+                                                            "maxima of the first humps"}),
             "v_launch": (c, [r["v_launch"] for r in rows],
                          {"units": "m s-1", "long_name": "wave speed in the launching part"}),
             "v_receive": (c, [r["v_receive"] for r in rows],
                           {"units": "m s-1", "long_name": "wave speed in the receiving part"}),
+            "v_launch_first_max": (c, [r["v_launch_first_max"] for r in rows],
+                                   {"units": "m s-1", "long_name": "the same from the first "
+                                    "local maxima"}),
+            "v_receive_first_max": (c, [r["v_receive_first_max"] for r in rows],
+                                    {"units": "m s-1", "long_name": "the same from the first "
+                                     "local maxima"}),
+            "v_bound_launch": (c, [r["v_bound_launch"] for r in rows],
+                               {"units": "m s-1", "long_name": "a sqrt(k_max/m) of the "
+                                "launching part at the run's largest force in it"}),
+            "v_bound_receive": (c, [r["v_bound_receive"] for r in rows],
+                                {"units": "m s-1", "long_name": "the same, receiving part"}),
+            "F_max_launch": (c, [r["F_max_launch"] for r in rows],
+                             {"units": "N", "long_name": "largest force in the launching "
+                                                         "part"}),
+            "F_max_receive": (c, [r["F_max_receive"] for r in rows],
+                              {"units": "N", "long_name": "largest force in the receiving "
+                                                          "part"}),
             "energy_error": (c, [r.energy_error for r in results], {"units": "1"}),
             "stability_margin": (c, [r.stability_margin for r in results], {"units": "1"}),
         },
@@ -758,7 +884,8 @@ def examples(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 "mass": (c, [r["case"].mass for r in rows]),
                 "modulus": (c, [r["case"].modulus for r in rows]),
                 "r_over_t": (c, [np.nan if r["case"].r_over_t is None else r["case"].r_over_t
-                                 for r in rows])},
+                                 for r in rows]),
+                "outer": (c, [r["case"].outer for r in rows])},
     )
     ds.attrs.update(_attrs("examples", cfg, t0))
     ds.attrs.update({"n_runs": len(rows), "part": part,
@@ -790,15 +917,14 @@ def striker(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     names = list(cfg["cases"])
     alpha = np.full((len(names), len(laws)), np.nan)
     alpha_max = np.full_like(alpha, np.nan)
+    alpha_fm = np.full_like(alpha, np.nan)
     F1 = np.full_like(alpha, np.nan)
     vl = np.full_like(alpha, np.nan)
     vr = np.full_like(alpha, np.nan)
     results = []
     for i, name in enumerate(names):
         spec = cfg["cases"][name]
-        case = Case(int(spec.get("layers", 1)), float(spec.get("mass", 1.0)),
-                    float(spec.get("modulus", 1.0)),
-                    None if spec.get("r_over_t") is None else float(spec["r_over_t"]))
+        case = case_of(spec, f"ch5.striker.cases.{name}")
         N = part * (2 * case.layers + 1)
         observed = _observed(case.layers, part)
         pl = list(cfg["speed_probes"]["launching"])
@@ -812,6 +938,7 @@ def striker(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 links=links)
             alpha[i, j] = m["alpha_first"][-1]
             alpha_max[i, j] = m["alpha_max"][-1]
+            alpha_fm[i, j] = m["alpha_first_max"][-1]
             F1[i, j] = m["first"][0]
             vl[i, j] = _speed(res.time, res.contact_force, res.links, pl, a, thr)
             vr[i, j] = _speed(res.time, res.contact_force, res.links, pr, a, thr)
@@ -820,6 +947,8 @@ def striker(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     ds = xr.Dataset(
         {"alpha_c": (d, alpha, {"units": "1", "long_name": "alpha_c (total), first humps"}),
          "alpha_c_max": (d, alpha_max, {"units": "1", "long_name": "alpha_c, run maxima"}),
+         "alpha_c_first_max": (d, alpha_fm, {"units": "1", "long_name": "alpha_c, first "
+                                             "local maxima of the first humps"}),
          "F1": (d, F1, {"units": "N", "long_name": "first-hump maximum of contact 1"}),
          "v_launch": (d, vl, {"units": "m s-1"}), "v_receive": (d, vr, {"units": "m s-1"})},
         coords={"case": names, "law": laws,
@@ -835,6 +964,31 @@ def striker(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
 
 
 # ----------------------------------------------------------------------------- Table 10
+def experiment_parts(c: dict, reading: str, outer: Material, inner: Material,
+                     counts: list[int], R: float, length: float, t13: float,
+                     tubes: Tubes) -> list[Part] | None:
+    """The three parts of one experimental configuration (Table 9) in one reading of
+    its outer parts (``tube``: t1,3 = ``t13``; ``solid``: t1,3 = R); None where the
+    reading has no such chain (a tuning tube thicker than a solid cylinder)."""
+    if not c.get("hollow"):
+        m1 = outer.rho * math.pi * R**2 * length
+        return [Part(counts[0], outer, m1, None),
+                Part(counts[1], inner, inner.rho * math.pi * R**2 * length, None),
+                Part(counts[2], outer, m1, None)]
+    ratio = float(c["thickness_ratio"])
+    t1 = R if reading == "solid" else t13
+    t2 = t1 / ratio
+    if t2 > R * (1 + 1e-12):
+        return None
+    m1 = outer.rho * math.pi * (R**2 - (R - t1) ** 2) * length
+    m2 = m1 / float(c["mass_ratio"])
+    pt = Part(counts[1], inner, m2, t2, (tubes.geometry(inner.name, round(R / t2, 6)), 1.0))
+    if reading == "solid":
+        return [Part(counts[0], outer, m1, None), pt, Part(counts[2], outer, m1, None)]
+    po = Part(counts[0], outer, m1, t1, (tubes.geometry(outer.name, round(R / t1, 6)), 1.0))
+    return [po, pt, Part(counts[2], outer, m1, t1, po.tube)]
+
+
 def experiments(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 ) -> xr.Dataset:
     """The five experimental configurations (Table 9, Fig. 43, Table 10).
@@ -859,28 +1013,18 @@ def experiments(cfg: dict, materials: dict[str, Material] | None = None, inputs=
     st = cfg["striker"]
     sphere = resolve_material(st["material"], "ch5.experiments.striker.material", table)
     names, rows, results = [], [], []
+    readings = list(cfg.get("outer", ["tube"]))
+    extra = {o: [] for o in readings if o != "tube"}
+    checked: list[RunResult] = []  # the other readings' runs (their checks only)
     for name, c in cfg["configurations"].items():
         key = f"ch5.experiments.configurations.{name}"
         outer = resolve_material(c["launching"], f"{key}.launching", table)
         inner = resolve_material(c["tuning"], f"{key}.tuning", table)
         counts = [int(x) for x in c["counts"]]
-        if c.get("hollow"):
-            t1 = float(cfg["thickness"])
-            t2 = t1 / float(c["thickness_ratio"])
-            m1 = outer.rho * math.pi * (R**2 - (R - t1) ** 2) * length
-            m2 = m1 / float(c["mass_ratio"])
-            po = Part(counts[0], outer, m1, t1,
-                      (tubes.geometry(outer.name, round(R / t1, 6)), 1.0))
-            pt = Part(counts[1], inner, m2, t2,
-                      (tubes.geometry(inner.name, round(R / t2, 6)), 1.0))
-            pr = Part(counts[2], outer, m1, t1, po.tube)
-        else:
-            m1 = outer.rho * math.pi * R**2 * length
-            po = Part(counts[0], outer, m1, None)
-            pt = Part(counts[1], inner, inner.rho * math.pi * R**2 * length, None)
-            pr = Part(counts[2], outer, m1, None)
-        parts = [po, pt, pr]
         sensors = [1, counts[0] + counts[1] + 1]  # contacts 1 and 13
+
+        parts = experiment_parts(c, "tube", outer, inner, counts, R, length,
+                                 float(cfg["thickness"]), tubes)
         sc = build_scene(parts_scene(parts, chain, st, sphere, float(cfg["duration"]),
                                      friction=float(c["friction"]),
                                      name=f"ch5 experiment {name}"), table)
@@ -890,15 +1034,37 @@ def experiments(cfg: dict, materials: dict[str, Material] | None = None, inputs=
         m = measure_alpha(res, tuple(sensors), thr)
         # sensor particles 2 and 14: the mean of their two contacts
         pf = []
-        for s in sensors:
-            avg = sensor_particle_force(res.contact_force[:, s], res.contact_force[:, s + 1])
+        for s_ in sensors:
+            avg = sensor_particle_force(res.contact_force[:, s_], res.contact_force[:, s_ + 1])
             pf.append(first_hump(res.time, avg, thr).peak)
+        po, pt = parts[0], parts[1]
         rows.append({**m, "particle_alpha": pf[1] / pf[0], "particle_first": pf,
                      "mass_ratio": po.mass / pt.mass, "modulus_ratio": outer.E / inner.E,
                      "thickness_ratio": 1.0 if po.thickness is None
                      else po.thickness / pt.thickness, "friction": float(c["friction"])})
         results.append(res)
         names.append(str(name))
+        for o in extra:
+            if not c.get("hollow"):
+                extra[o].append((m["alpha_first"][0], m["alpha_first_max"][0], ""))
+                continue
+            op = experiment_parts(c, o, outer, inner, counts, R, length,
+                                  float(cfg["thickness"]), tubes)
+            if op is None:
+                extra[o].append((float("nan"), float("nan"),
+                                 f"t2 = t1,3/{float(c['thickness_ratio']):g} > R with "
+                                 f"t1,3 = R: no such tube"))
+                continue
+            sco = build_scene(parts_scene(op, chain, st, sphere, float(cfg["duration"]),
+                                          friction=float(c["friction"]),
+                                          name=f"ch5 experiment {name} outer={o}"), table)
+            ro = run(sco.system, sco.duration,
+                     Record(links=tuple(sensors), bodies=(), fields=("contact_force",),
+                            interval=float(chain["record_interval"])), sco.numerics)
+            checked.append(ro)
+            mo = measure_alpha(ro, tuple(sensors), thr)
+            extra[o].append((mo["alpha_first"][0], mo["alpha_first_max"][0],
+                             f"R/t2 = {float(c['thickness_ratio']):g}"))
     T, F = _stack_records(results)
     Lm = F.shape[2]
     c_ = ("configuration",)
@@ -909,6 +1075,9 @@ def experiments(cfg: dict, materials: dict[str, Material] | None = None, inputs=
                      {"units": "1", "long_name": "F(13)/F(1), first humps (film sensors)"}),
          "alpha_c_max": (c_, [r["alpha_max"][0] for r in rows],
                          {"units": "1", "long_name": "F(13)/F(1), run maxima"}),
+         "alpha_c_first_max": (c_, [r["alpha_first_max"][0] for r in rows],
+                               {"units": "1", "long_name": "F(13)/F(1), first local maxima "
+                                                           "of the first humps"}),
          "alpha_c_particle": (c_, [r["particle_alpha"] for r in rows],
                               {"units": "1", "long_name":
                                "ratio of sensor-particle forces, particles 14 and 2"}),
@@ -919,10 +1088,16 @@ def experiments(cfg: dict, materials: dict[str, Material] | None = None, inputs=
          "thickness_ratio": (c_, [r["thickness_ratio"] for r in rows], {"units": "1"}),
          "friction": (c_, [r["friction"] for r in rows], {"units": "1"}),
          "energy_error": (c_, [r.energy_error for r in results], {"units": "1"}),
-         "links_beyond_range": (c_, [r.beyond_range.size for r in results], {"units": "1"})},
+         "links_beyond_range": (c_, [r.beyond_range.size for r in results], {"units": "1"}),
+         **{f"alpha_c_outer_{o}": (c_, [x[0] for x in v],
+                                   {"units": "1", "long_name": f"F(13)/F(1), first humps, "
+                                    f"outer parts {o} (t1,3 = R)"}) for o, v in extra.items()},
+         **{f"alpha_c_outer_{o}_first_max": (c_, [x[1] for x in v], {"units": "1"})
+            for o, v in extra.items()},
+         **{f"alpha_c_outer_{o}_note": (c_, [x[2] for x in v]) for o, v in extra.items()}},
         coords={"configuration": names, "link": np.arange(Lm), "sensor": [1, 2]},
     )
     ds.attrs.update(_attrs("experimental configurations (Table 9)", {**cfg, "chain": {
         **chain, "striker": st}}, t0))
-    ds.attrs.update({"n_runs": len(rows), **_checks(results)})
+    ds.attrs.update({"n_runs": len(rows) + len(checked), **_checks(results + checked)})
     return ds
