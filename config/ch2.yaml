@@ -49,6 +49,7 @@ ch2:
   # pair of `validation` without its PVC cover.
   mechanics:
     zeta: [0.02, 0.03, 0.05, 0.07, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 2.0, 3.0, 5.0]
+    shell_zeta: 5.0         # the S-W particle whose compression the text reports
 
   # Fig. 11(a, b).
   sandwich_sweep:

@@ -10,7 +10,7 @@ ch2:
   core_shell_sweep:
     zeta: [0.1, 1.0, 5.0]
   mechanics:
-    zeta: [0.1, 1.0]
+    zeta: [0.1, 1.0, 5.0]
   sandwich_sweep:
     zeta_star: [0.1, 1.0]
   core_shell_layers:

@@ -20,9 +20,15 @@ target(
         **{s: Study(merged_cfg("ch2", "chain", s)) for s in _CH2},
         # Fig. 8 with the contact laws of the plane-strain FE calibration, and the
         # Table 1 pair
+        # every number of the chapter with the contact laws of the plane-strain FE
+        # calibrations (Fig. 8, Table 1, Fig. 7's chains, particle 1's compression,
+        # Fig. 11)
         "mechanics": Study({**merged_cfg("ch2", "chain", "mechanics"),
-                            "validation": config["ch2"]["validation"]},
-                           inputs=["contact_laws/core_shell_ch2"]),
+                            "validation": config["ch2"]["validation"],
+                            "maps": config["ch2"]["maps"],
+                            "zeta_star": config["ch2"]["sandwich_sweep"]["zeta_star"]},
+                           inputs=["contact_laws/core_shell_ch2",
+                                   "contact_laws/sandwich_ch2"]),
     },
     figures={
         "fig6": _fig(["validation"], 6, "S"), "fig7": _fig(["maps"], 7, "R"),

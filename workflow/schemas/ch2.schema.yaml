@@ -87,7 +87,9 @@ properties:
     additionalProperties: false
   mechanics:
     type: object
-    properties: {zeta: {$ref: "#/definitions/poslist"}}
+    properties:
+      zeta: {$ref: "#/definitions/poslist"}
+      shell_zeta: {type: number, exclusiveMinimum: 0}
     required: [zeta]
     additionalProperties: false
   core_shell_sweep:

@@ -366,20 +366,87 @@ def values(refs: xr.Dataset, val: xr.Dataset, mp: xr.Dataset, cs: xr.Dataset,
                 "the law's own exponent is 10/9 = 1.111"}
     if mech is not None:
         out.update(mechanics_values(mech, sw))
+    out.update(first_max_values(val, mp, cs, refs))
     return out
 
 
 def mechanics_values(mech: xr.Dataset, sw: xr.Dataset) -> dict:
-    """The ``<id>@mechanics`` rows: the Table 1 speed ratio and the Fig. 8 trends with
-    contact laws from the plane-strain FE (granular.studies.ch2.mechanics)."""
+    """The ``<id>@mechanics`` rows: every Chapter 2 number with contact laws from the
+    plane-strain FE (granular.studies.ch2.mechanics) where the study holds it."""
+    fe = "DEM with FE contact laws"
     out = {"ch2.vws_over_vsw_validation@mechanics": {
         "value": float(mech.attrs["V_ratio_ws_over_sw"]),
-        "note": "DEM with FE contact laws (no PVC cover), f = 0.02, 0.63 m/s, sensors "
+        "note": f"{fe} (no PVC cover), f = 0.02, 0.63 m/s, sensors "
                 f"1-2 to 4-5 (S-W {mech.attrs['V_validation_sw']:.0f} m/s, W-S "
                 f"{mech.attrs['V_validation_ws']:.0f} m/s)"}}
-    t = trends(mech, sw)
-    for tid in ("ch2.trend_sw", "ch2.trend_ws"):
+    if "map_zeta" in mech.attrs:
+        lo, hi = (int(x) for x in mech.attrs["map_region"])
+        for tag in ("sw", "ws"):
+            out[f"ch2.fm_{tag}_zeta0.1@mechanics"] = {
+                "value": float(mech.attrs[f"map_F_m_{tag}"]),
+                "note": f"{fe}, mean first-hump peak force over contacts {lo}-{hi}"}
+            out[f"ch2.ls_{tag}_zeta0.1@mechanics"] = {
+                "value": float(mech.attrs[f"map_L5_{tag}"]),
+                "note": f"{fe}, 5 % width (leading half, doubled) x local speed, contacts "
+                        f"{lo}-{hi}"}
+    if 5.0 in mech.zeta.values:
+        out["ch2.v_sw_zeta5@mechanics"] = {
+            "value": float(mech.V_dem.sel(configuration="S-W", zeta=5.0)),
+            "note": f"{fe}, speed between contacts {mech.attrs['probes'][0]} and "
+                    f"{mech.attrs['probes'][1]}"}
+    if np.isfinite(mech.attrs.get("V_S_dem", np.nan)):
+        out["ch2.v_ref_steel@mechanics"] = {
+            "value": float(mech.attrs["V_S_dem"]),
+            "note": f"{fe}: the solid steel cylinder's FE law, speed between contacts "
+                    f"{mech.attrs['probes'][0]} and {mech.attrs['probes'][1]}"}
+    if "shell_compression_particle1" in mech.attrs:
+        out["ch2.shell_def_sw_zeta5@mechanics"] = {
+            "value": float(mech.attrs["shell_compression_particle1"]),
+            "note": f"{fe}: particle 1 of the S-W chain at zeta = "
+                    f"{mech.attrs['shell_zeta']:g}, max over time of its two half "
+                    "compressions w(F) from the FE curve at its two contacts' forces (the "
+                    "whole particle's compression, core and shell)"
+                    + ("; forces beyond the calibration" if int(mech.attrs.get(
+                        "shell_beyond_calibration", 0)) else "")}
+    sand = sw
+    if "V_dem_sandwich" in mech:
+        sand = xr.Dataset({"V_dem": (("configuration", "zeta_star"),
+                                     mech.V_dem_sandwich.values)},
+                          coords={"configuration": list(mech.sandwich.values),
+                                  "zeta_star": mech.zeta_star.values})
+    t = trends(mech, sand)
+    for tid in ("ch2.trend_sw", "ch2.trend_ws") + (
+            ("ch2.trend_sws", "ch2.trend_wsw") if "V_dem_sandwich" in mech else ()):
         ok, why = t[tid]
         out[f"{tid}@mechanics"] = {"value": "holds" if ok else "does not hold",
-                                   "note": f"checked on the DEM with FE contact laws: {why}"}
+                                   "note": f"checked on the {fe}: {why}"}
+    return out
+
+
+def first_max_values(val: xr.Dataset, mp: xr.Dataset, cs: xr.Dataset, refs: xr.Dataset
+                     ) -> dict:
+    """The ``<id>@first_max`` rows: the numbers read at each hump's first local maximum
+    instead of its maximum above the threshold (the figures' reading)."""
+    note = "each hump's first local maximum instead of its maximum above the threshold"
+    lo, hi = (int(x) for x in mp.attrs["region"])
+    reg = mp.sel(contact=slice(lo, hi))
+    out = {"ch2.vws_over_vsw_validation@first_max": {
+        "value": float(val.attrs["V_ratio_ws_over_sw_first_max"]),
+        "note": f"DEM (E_e model, PVC cover, f = 0.02, 0.63 m/s); {note}"}}
+    for conf, tag in (("S-W", "sw"), ("W-S", "ws")):
+        r = reg.sel(configuration=conf)
+        out[f"ch2.fm_{tag}_zeta0.1@first_max"] = {
+            "value": float(r.F_m_first_max.mean()),
+            "note": f"DEM (E_e model), contacts {lo}-{hi}; {note}"}
+        out[f"ch2.ls_{tag}_zeta0.1@first_max"] = {
+            "value": float(r.L5_first_max.mean()),
+            "note": f"DEM (E_e model), contacts {lo}-{hi}; {note}"}
+    if 5.0 in cs.zeta.values:
+        out["ch2.v_sw_zeta5@first_max"] = {
+            "value": float(cs.V_dem_first_max.sel(configuration="S-W", zeta=5.0)),
+            "note": f"DEM (E_e model); {note}"}
+    pair = f"{cs.attrs['probes'][0]}-{cs.attrs['probes'][1]}"
+    out["ch2.v_ref_steel@first_max"] = {
+        "value": float(refs.sel(variant="S").V_force_first_max.sel(pair=pair)),
+        "note": f"DEM solid steel chain, contacts {pair}; {note}"}
     return out

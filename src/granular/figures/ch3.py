@@ -488,6 +488,18 @@ def values(sensor: xr.Dataset, groups: xr.Dataset, decay: xr.Dataset) -> dict:
                     val = float(s.dT_dem)
                     note = "DEM interval between the sensor-particle force maxima of 5 and 10"
                 out[e["id"]] = {"value": val, "note": note}
+                # the other reading of the first peak: each hump's first local maximum
+                other = {"V_fe": "V_dem_first_max", "V_exp": "V_dem_first_max",
+                         "dT_exp": "dT_dem_first_max"}.get(role)
+                if role == "v_m_exp" and "v_m_dem_first_max" in s:
+                    x = float(s.v_m_dem_first_max.sel(sensor=j))
+                elif other is not None and other in s:
+                    x = float(s[other])
+                else:
+                    continue
+                out[f"{e['id']}@first_max"] = {
+                    "value": x, "note": note + "; each hump's first local maximum instead "
+                                               "of its maximum above the threshold"}
     g1 = groups.sel(group="g1")
     out["ch3.gen.brass_diameter"] = {
         "value": float(g1.sel(variant="beta_rule").diameter.sel(system="b")),

@@ -33,6 +33,7 @@ of the rule's params, a direct call without it reads config/materials.yaml.
 from __future__ import annotations
 
 import copy
+import dataclasses
 import hashlib
 import math
 
@@ -296,7 +297,26 @@ def _measure(res: RunResult, contacts: list[int], probes: tuple[int, int], a: fl
     Fj = res.contact_force[:, cols[j]]
     w5 = hump_width(t, Fj, peaks[j], 0.05, WIDTH_EDGE)
     w50 = hump_width(t, Fj, peaks[j], 0.5)
-    return {"V": V, "F_m": Fm, "L5": w5 * V / a, "L50": w50 * V / a, "peaks": peaks}
+    # the other reading of the first peak: each hump's first local maximum
+    V1 = _speed_or_nan(peaks[i].t_first_max, peaks[j].t_first_max, (j - i) * a)
+    Fm1 = float(np.mean([peaks[c].first_max for c in contacts if i <= c <= j]))
+    w51 = hump_width(t, Fj, _at_first_max(peaks[j]), 0.05, WIDTH_EDGE)
+    return {"V": V, "F_m": Fm, "L5": w5 * V / a, "L50": w50 * V / a, "peaks": peaks,
+            "V_first_max": V1, "F_m_first_max": Fm1, "L5_first_max": w51 * V1 / a}
+
+
+def _at_first_max(h):
+    """The hump with its peak moved to its first local maximum (for widths measured
+    from the peak)."""
+    return dataclasses.replace(h, t_peak=h.t_first_max, peak=h.first_max)
+
+
+def _speed_or_nan(t1: float, t2: float, distance: float) -> float:
+    """Speed between two peak times; NaN where the second is not later."""
+    try:
+        return waves.speed_from_peaks(t1, t2, distance)
+    except ValueError:
+        return float("nan")
 
 
 def _probe_run(p: C.CompositeCylinder, cfg: dict, extra: tuple[int, ...] = ()
@@ -343,6 +363,7 @@ def references(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Da
     pi_, pj = (int(x) for x in cfg["probes"])
     variants = ["S", "W", "S_nu0", "S_cylinder_striker"]
     V = np.full((len(variants), len(pairs)), np.nan)
+    V1 = np.full((len(variants), len(pairs)), np.nan)
     Vvel = np.full(len(variants), np.nan)
     Fm = np.full(len(variants), np.nan)
     Vth = np.full(len(variants), np.nan)
@@ -373,6 +394,8 @@ def references(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Da
         for q, (i, j) in enumerate(pairs):
             V[k, q] = waves.speed_from_peaks(m["peaks"][i].t_peak, m["peaks"][j].t_peak,
                                              (j - i) * a)
+            V1[k, q] = _speed_or_nan(m["peaks"][i].t_first_max, m["peaks"][j].t_first_max,
+                                     (j - i) * a)
         Vvel[k] = waves.speed_from_peaks(res.peak_velocity_time[0], res.peak_velocity_time[1],
                                          (pj - pi_) * a)
         Fm[k] = m["F_m"]
@@ -389,6 +412,8 @@ def references(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Da
         {
             "V_force": (("variant", "pair"), V, {"units": "m s-1", "long_name":
                         "speed from first-hump force peaks of a contact pair"}),
+            "V_force_first_max": (("variant", "pair"), V1, {"units": "m s-1", "long_name":
+                                  "the same from the humps' first local maxima"}),
             "V_velocity": ("variant", Vvel, {"units": "m s-1", "long_name":
                            "speed from the velocity maxima of the probe particles"}),
             "F_m": ("variant", Fm, {"units": "N", "long_name": "mean force amplitude at the "
@@ -426,6 +451,7 @@ def validation(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Da
     sensors = [int(s) for s in cfg["sensors"]]
     rows = cfg["table1"]
     series, results, hashes, V, Fm, labels, zetas, Ee, mt = [], [], [], [], [], [], [], [], []
+    V1 = []
     times = None
     for row in rows:
         p = particle_of(row["configuration"], float(row["zeta"]), cfg, cfg.get("cover"))
@@ -439,6 +465,8 @@ def validation(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Da
         pk = [first_hump(res.time, res.contact_force[:, k], thr) for k in range(len(sensors))]
         V.append(waves.speed_from_peaks(pk[0].t_peak, pk[1].t_peak,
                                         (sensors[1] - sensors[0]) * a))
+        V1.append(_speed_or_nan(pk[0].t_first_max, pk[1].t_first_max,
+                                (sensors[1] - sensors[0]) * a))
         Fm.append([x.peak for x in pk])
         labels.append(row["configuration"])
         zetas.append(float(row["zeta"]))
@@ -469,11 +497,47 @@ def validation(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Da
     ds.attrs.update({"velocity": float(cfg["velocity"]), "friction": float(cfg["friction"]),
                      "cover_thickness": float(cfg["cover"]["thickness"]),
                      "V_ratio_ws_over_sw": float(V[labels.index("W-S")] / V[labels.index("S-W")]),
+                     "V_ratio_ws_over_sw_first_max": float(V1[labels.index("W-S")]
+                                                           / V1[labels.index("S-W")]),
                      "experiment_ratio": float(cfg["experiment_ratio"])})
     return ds
 
 
 # ----------------------------------------------------------------------------- Fig. 7
+def _local_speed(t_pk: np.ndarray, a: float) -> np.ndarray:
+    """Local speed: slope of peak time against contact over +-5 contacts (a least-
+    squares line; single differences jump where a train's pulses trade places)."""
+    v_loc = np.full(t_pk.size, np.nan)
+    for q in range(t_pk.size):
+        w = slice(max(0, q - 5), min(t_pk.size, q + 6))
+        slope = np.polyfit(np.arange(t_pk.size)[w], t_pk[w], 1)[0]
+        v_loc[q] = a / slope if slope > 0 else np.nan
+    return v_loc
+
+
+def map_measures(res: RunResult, count: int, a: float, thr: float) -> dict:
+    """Fig. 7's measures of one run with every contact recorded: per contact 1..N-1
+    its first-hump peak ``F_m``, the widths ``L5`` (5 %, leading half doubled) and
+    ``L50`` (FWHM) in diameters at the local speed ``V_local``; the same with each
+    hump's first local maximum (``*_first_max``)."""
+    pk = [first_hump(res.time, res.contact_force[:, c], thr) for c in range(1, count)]
+    v_loc = _local_speed(np.array([x.t_peak for x in pk]), a)
+    v_loc1 = _local_speed(np.array([x.t_first_max for x in pk]), a)
+    F = res.contact_force
+    return {
+        "F_m": [x.peak for x in pk],
+        "L5": [hump_width(res.time, F[:, c], pk[c - 1], 0.05, WIDTH_EDGE) * v_loc[c - 1] / a
+               for c in range(1, count)],
+        "L50": [hump_width(res.time, F[:, c], pk[c - 1], 0.5) * v_loc[c - 1] / a
+                for c in range(1, count)],
+        "V_local": v_loc,
+        "F_m_first_max": [x.first_max for x in pk],
+        "L5_first_max": [hump_width(res.time, F[:, c], _at_first_max(pk[c - 1]), 0.05,
+                                    WIDTH_EDGE) * v_loc1[c - 1] / a
+                         for c in range(1, count)],
+    }
+
+
 def maps(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Fig. 7 (a, b, d, e): force of every contact against time, F_m and L_s per contact."""
     cfg = _given(cfg, materials)
@@ -483,6 +547,7 @@ def maps(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     zeta = float(cfg["zeta"])
     count = int(cfg["count"])
     results, hashes, maps_, Fm, L5, L50, Vloc = [], [], [], [], [], [], []
+    Fm1, L51 = [], []
     times = None
     for conf in CORE_SHELL:
         p = particle_of(conf, zeta, cfg)
@@ -492,22 +557,13 @@ def maps(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
         results.append(res)
         hashes.append(sc.hash)
         nc = count  # contacts 1..count-1 between particles and count (wall); keep 1..count-1
-        pk = [first_hump(res.time, res.contact_force[:, c], thr) for c in range(1, nc)]
-        t_pk = np.array([x.t_peak for x in pk])
-        Fm.append([x.peak for x in pk])
-        # local speed: slope of peak time against contact over +-5 contacts (a least-
-        # squares line; single differences jump where a train's pulses trade places)
-        v_loc = np.full(t_pk.size, np.nan)
-        for q in range(t_pk.size):
-            w = slice(max(0, q - 5), min(t_pk.size, q + 6))
-            slope = np.polyfit(np.arange(t_pk.size)[w], t_pk[w], 1)[0]
-            v_loc[q] = a / slope if slope > 0 else np.nan
-        Vloc.append(v_loc)
-        L5.append([hump_width(res.time, res.contact_force[:, c], pk[c - 1], 0.05, WIDTH_EDGE)
-                   * v_loc[c - 1]
-                   / a for c in range(1, nc)])
-        L50.append([hump_width(res.time, res.contact_force[:, c], pk[c - 1], 0.5)
-                    * v_loc[c - 1] / a for c in range(1, nc)])
+        mm = map_measures(res, count, a, thr)
+        Fm.append(mm["F_m"])
+        L5.append(mm["L5"])
+        L50.append(mm["L50"])
+        Vloc.append(mm["V_local"])
+        Fm1.append(mm["F_m_first_max"])
+        L51.append(mm["L5_first_max"])
         maps_.append(res.contact_force[:, 1:nc])
         times = res.time if times is None or res.time.size < times.size else times
     nt = min(m.shape[0] for m in maps_)
@@ -526,6 +582,12 @@ def maps(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
             "V_local": (("configuration", "contact"), np.array(Vloc),
                         {"units": "m s-1",
                          "long_name": "local speed from peak times over +-5 contacts"}),
+            "F_m_first_max": (("configuration", "contact"), np.array(Fm1),
+                              {"units": "N", "long_name": "first local maximum of the "
+                                                          "first hump"}),
+            "L5_first_max": (("configuration", "contact"), np.array(L51),
+                             {"units": "1", "long_name": "L5 measured to the first local "
+                                                         "maximum, diameters"}),
         },
         coords={"configuration": list(CORE_SHELL), "time": ("time", times[:nt], {"units": "s"}),
                 "contact": ("contact", np.arange(1, count),
@@ -542,7 +604,7 @@ def _sweep(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Datas
     cfg = _merge(cfg)
     xs = [float(x) for x in cfg[key]]
     out = {q: np.full((2, len(xs)), np.nan) for q in ("V_dem", "V_theory", "F_m", "L5",
-                                                      "E_e", "m_t")}
+                                                      "E_e", "m_t", "V_dem_first_max")}
     results, hashes = [], []
     for ci, conf in enumerate(configs):
         for k, x in enumerate(progress(xs, f"{name} {conf}")):
@@ -552,6 +614,7 @@ def _sweep(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Datas
             hashes.append(h)
             law = p.contact(p)
             out["V_dem"][ci, k] = m["V"]
+            out["V_dem_first_max"][ci, k] = m["V_first_max"]
             out["F_m"][ci, k] = m["F_m"]
             out["L5"][ci, k] = m["L5"]
             out["V_theory"][ci, k] = float(C.speed_theory(m["F_m"], law.K, p.mass, p.diameter))
@@ -565,6 +628,7 @@ def _sweep(cfg: dict, configs: tuple[str, str], key: str, name: str) -> xr.Datas
         hashes.append(h)
         ref[r] = (m["V"], float(C.speed_theory(m["F_m"], p.contact(p).K, p.mass, p.diameter)))
     meta = {"V_dem": ("m s-1", "DEM speed between the probe contacts"),
+            "V_dem_first_max": ("m s-1", "the same from the humps' first local maxima"),
             "V_theory": ("m s-1", "long-wave speed, Eq. 24, at the DEM amplitude"),
             "F_m": ("N", "mean first-hump force peak at the probes"),
             "L5": ("1", "5 % width (leading half, doubled) at the far probe, diameters"),
@@ -799,14 +863,27 @@ def _mech_duration(cal: xr.Dataset, label: str, cfg: dict, count: int) -> float:
 
 def mechanics(cfg: dict, materials: dict[str, Material] | None = None,
               inputs: list[str] | tuple[str, ...] = ()) -> xr.Dataset:
-    """Fig. 8 with contact laws from mechanics, and the Table 1 speed ratio.
+    """Every Chapter 2 number again with contact laws from mechanics.
 
     The links of every chain follow the plane-strain FE calibration of its particle
-    (``inputs[0]``: results/contact_laws/core_shell_ch2.nc) instead of Palmgren's law
-    with the Eq. 26/27 modulus. The sweep is the Fig. 8 one (``zeta``, the parametric
-    striker, rigid wall) for S-W and W-S, with the solid S and W chains as the lines;
-    the validation pair is the Table 1 one (14 particles, 0.63 m/s, guide friction)
-    without the PVC cover (the calibration has none). Measures as in the sweep.
+    (``inputs[0]``: results/contact_laws/core_shell_ch2.nc; ``inputs[1]``, optional:
+    sandwich_ch2.nc) instead of Palmgren's law with the Eq. 26/27 modulus:
+
+    * the Fig. 8 sweep (``zeta``, the parametric striker, rigid wall) for S-W and W-S,
+      with the solid S and W chains as the lines (the S chain's speed is the steel
+      reference speed of the text);
+    * the Table 1 pair (14 particles, 0.63 m/s, guide friction) without the PVC cover
+      (the calibration has none);
+    * Fig. 7's chains (``maps``: S-W and W-S at its zeta, every contact recorded):
+      F_m and L_s over its region;
+    * particle 1 of the S-W chain at ``shell_zeta`` (5, the text's shell deformation):
+      its diametral compression from the FE curve, ``max_t [w(F_0(t)) + w(F_1(t))]``
+      with w the calibration's half compression at the force of each of its two
+      contacts (the striker's and the first link's);
+    * the Fig. 11 sweep (``zeta_star``) for S-W-S and W-S-W with the sandwich
+      calibration, where it is given.
+
+    Measures as in the E_e studies.
     """
     if not inputs:
         raise SceneError("ch2.mechanics", "needs the core-shell calibration dataset "
@@ -840,20 +917,24 @@ def mechanics(cfg: dict, materials: dict[str, Material] | None = None,
         hashes.append(sc.hash)
         return _measure(res, contacts, (i, j), a, thr)
 
-    out = {q: np.full((2, len(zetas)), np.nan) for q in ("V_dem", "F_m", "L5", "E_e")}
+    extra_attrs: dict = {}
+    out = {q: np.full((2, len(zetas)), np.nan) for q in ("V_dem", "F_m", "L5", "E_e",
+                                                         "V_dem_first_max")}
     for ci, conf in enumerate(CORE_SHELL):
         for k, z in enumerate(progress(zetas, f"ch2 mechanics {conf}")):
             lab = f"{conf} zeta={z:g}"
             m = probe(lab)
             out["V_dem"][ci, k] = m["V"]
+            out["V_dem_first_max"][ci, k] = m["V_first_max"]
             out["F_m"][ci, k] = m["F_m"]
             out["L5"][ci, k] = m["L5"]
             out["E_e"][ci, k] = float(cal.sel(geometry=lab).E_e_homogeneous)
-    ref = {r: probe(r)["V"] for r in ("S", "W") if r in labels}
+    refm = {r: probe(r) for r in ("S", "W") if r in labels}
+    ref = {r: m["V"] for r, m in refm.items()}
     # Table 1 pair, 14 particles at 0.63 m/s with guide friction, no cover
     val = cfg["validation"]
     sensors = [int(s) for s in val["sensors"]]
-    Vval = {}
+    Vval, Vval1 = {}, {}
     for row in val["table1"]:
         lab = f"{row['configuration']} zeta={float(row['zeta']):g}"
         if lab not in labels:
@@ -869,7 +950,10 @@ def mechanics(cfg: dict, materials: dict[str, Material] | None = None,
         pk = [first_hump(res.time, res.contact_force[:, q], thr) for q in range(2)]
         Vval[row["configuration"]] = waves.speed_from_peaks(
             pk[0].t_peak, pk[1].t_peak, (sensors[1] - sensors[0]) * a)
+        Vval1[row["configuration"]] = _speed_or_nan(
+            pk[0].t_first_max, pk[1].t_first_max, (sensors[1] - sensors[0]) * a)
     meta = {"V_dem": ("m s-1", "DEM speed between the probe contacts, FE contact laws"),
+            "V_dem_first_max": ("m s-1", "the same from the first local maxima"),
             "F_m": ("N", "mean first-hump force peak at the probes"),
             "L5": ("1", "5 % width (leading half, doubled) at the far probe, diameters"),
             "E_e": ("Pa", "modulus of the homogeneous cylinder equivalent to the FE law")}
@@ -878,12 +962,97 @@ def mechanics(cfg: dict, materials: dict[str, Material] | None = None,
                      for q, v in out.items()},
                     coords={"configuration": list(CORE_SHELL),
                             "zeta": ("zeta", zetas, {"units": "1"})})
+    # Fig. 7's chains with the FE laws
+    mp = cfg.get("maps")
+    if mp:
+        zm = float(mp["zeta"])
+        lo, hi = (int(x) for x in mp["region"])
+        for conf in CORE_SHELL:
+            lab = f"{conf} zeta={zm:g}"
+            if lab not in labels:
+                raise SceneError("ch2.mechanics.maps", f"{lab} not in the calibration")
+            sc_map, _, _ = _mech_scene(cal, lab, cfg, count, float(cfg["striker"]["velocity"]))
+            sc_map["duration"] = _mech_duration(cal, lab, cfg, count)
+            sc = build_scene(sc_map, _table(cfg))
+            res = run(sc.system, sc.duration, sc.record, sc.numerics)
+            results.append(res)
+            hashes.append(sc.hash)
+            mm = map_measures(res, count, a, thr)
+            tag = conf.replace("-", "").lower()
+            for q in ("F_m", "L5", "F_m_first_max", "L5_first_max"):
+                extra_attrs[f"map_{q}_{tag}"] = float(np.mean(np.asarray(mm[q])[lo - 1:hi]))
+        extra_attrs["map_zeta"] = zm
+        extra_attrs["map_region"] = [lo, hi]
+    # particle 1 of the S-W chain at shell_zeta: its compression from the FE curve
+    zs = cfg.get("shell_zeta")
+    lab = f"S-W zeta={float(zs):g}" if zs is not None else ""
+    if lab in labels:
+        from scipy.interpolate import PchipInterpolator
+
+        sc_map, _, _ = _mech_scene(cal, lab, cfg, count, float(cfg["striker"]["velocity"]),
+                                   record_contacts=[0, 1])
+        sc_map["duration"] = _mech_duration(cal, lab, cfg, count)
+        sc = build_scene(sc_map, _table(cfg))
+        res = run(sc.system, sc.duration, sc.record, sc.numerics)
+        results.append(res)
+        hashes.append(sc.hash)
+        g = cal.sel(geometry=lab)
+        w_of = PchipInterpolator(np.concatenate([[0.0], g.force.values]),
+                                 np.concatenate([[0.0], g.w.values]), extrapolate=True)
+        F = np.clip(res.contact_force, 0.0, None)
+        comp = w_of(F[:, 0]) + w_of(F[:, 1])
+        extra_attrs["shell_compression_particle1"] = float(np.max(comp))
+        extra_attrs["shell_zeta"] = float(zs)
+        extra_attrs["shell_beyond_calibration"] = int(F.max() > float(g.force.values[-1]))
+    # Fig. 11 with the sandwich calibration
+    sw_data = {}
+    if len(inputs) > 1 and cfg.get("zeta_star"):
+        with xr.open_dataset(inputs[1]) as f:
+            scal = f.load()
+        slabels = set(scal.geometry.values.tolist())
+        zst = [float(z) for z in cfg["zeta_star"]]
+        Vs = np.full((len(SANDWICH), len(zst)), np.nan)
+        Vs1 = np.full_like(Vs, np.nan)
+        for ci, conf in enumerate(SANDWICH):
+            for k, z in enumerate(progress(zst, f"ch2 mechanics {conf}")):
+                lab = f"{conf} zeta_star={z:g}"
+                if lab not in slabels:
+                    raise SceneError("ch2.mechanics.zeta_star",
+                                     f"{lab} not in the calibration {inputs[1]}; add it to "
+                                     "contact_laws.families.sandwich_ch2.zeta_star")
+                sc_map, _, _ = _mech_scene(scal, lab, cfg, count,
+                                           float(cfg["striker"]["velocity"]),
+                                           record_contacts=contacts)
+                sc_map["duration"] = _mech_duration(scal, lab, cfg, count)
+                sc = build_scene(sc_map, _table(cfg))
+                res = run(sc.system, sc.duration, sc.record, sc.numerics)
+                results.append(res)
+                hashes.append(sc.hash)
+                m = _measure(res, contacts, (i, j), a, thr)
+                Vs[ci, k] = m["V"]
+                Vs1[ci, k] = m["V_first_max"]
+        sw_data = {"V_dem_sandwich": (("sandwich", "zeta_star"), Vs,
+                                      {"units": "m s-1", "long_name": "DEM speed, sandwich "
+                                       "chains with FE contact laws"}),
+                   "V_dem_sandwich_first_max": (("sandwich", "zeta_star"), Vs1,
+                                                {"units": "m s-1", "long_name": "the same "
+                                                 "from the first local maxima"})}
+    for q, v in sw_data.items():
+        ds[q] = v
+    if sw_data:
+        ds = ds.assign_coords(sandwich=list(SANDWICH),
+                              zeta_star=("zeta_star", [float(z) for z in cfg["zeta_star"]],
+                                         {"units": "1"}))
     _attrs_ok(ds, results, hashes, "ch2 mechanics")
-    ds.attrs.update({"V_S_dem": ref.get("S", float("nan")),
+    ds.attrs.update(extra_attrs)
+    ds.attrs.update({"V_S_dem_first_max": refm["S"]["V_first_max"] if "S" in refm
+                     else float("nan"),
+                     "V_S_dem": ref.get("S", float("nan")),
                      "V_W_dem": ref.get("W", float("nan")),
                      "V_validation_sw": Vval.get("S-W", float("nan")),
                      "V_validation_ws": Vval.get("W-S", float("nan")),
                      "V_ratio_ws_over_sw": Vval["W-S"] / Vval["S-W"],
+                     "V_ratio_ws_over_sw_first_max": Vval1["W-S"] / Vval1["S-W"],
                      "experiment_ratio": float(val["experiment_ratio"]),
                      "probes": [i, j], "calibration": str(inputs[0]),
                      "contact_laws": "plane-strain FE (granular.mechanics), tabulated"})

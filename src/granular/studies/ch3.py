@@ -211,10 +211,16 @@ def _sensor_case(base: dict, case: dict, key: str, sensors: tuple[int, int],
     out: dict = {"V_theory": V_th, "v_m_theory": float(eq.striker_vm(v)),
                  "c": eq.sound_speed(mat), "beta": eq.beta_of(mat, D)}
     t_force, t_vel, vm, pf, pc, alpha = [], [], [], [], [], []
+    t_force1, t_vel1, vm1 = [], [], []  # the first local maxima (the other reading)
     avg = np.empty((res.time.size, 2))
     for j in range(2):
         left, right = F[:, 2 * j], F[:, 2 * j + 1]
         avg[:, j] = sensor_particle_force(left, right)
+        hf = first_hump(res.time, avg[:, j], frac)
+        hv = first_hump(res.time, res.velocity[:, j], frac)
+        t_force1.append(hf.t_first_max)
+        t_vel1.append(hv.t_first_max)
+        vm1.append(hv.first_max)
         tf, fm = hump_peak(res.time, avg[:, j], frac)
         _, fl = hump_peak(res.time, left, frac)
         _, fr = hump_peak(res.time, right, frac)
@@ -230,6 +236,8 @@ def _sensor_case(base: dict, case: dict, key: str, sensors: tuple[int, int],
         "V_dem": waves.speed_from_peaks(t_force[0], t_force[1], dist),
         "V_dem_velocity": waves.speed_from_peaks(t_vel[0], t_vel[1], dist),
         "dT_dem": t_force[1] - t_force[0], "t_peak": t_force, "v_m_dem": vm,
+        "V_dem_first_max": waves.speed_from_peaks(t_force1[0], t_force1[1], dist),
+        "dT_dem_first_max": t_force1[1] - t_force1[0], "v_m_dem_first_max": vm1,
         "peak_particle_force": pf, "peak_contact_force": pc, "alpha": alpha,
         "avg": avg, "material_name": mat.name, "mat": mat, "diameter": D, "velocity": v,
     })
@@ -364,6 +372,13 @@ def sensor(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Datase
             "V_theory": ("case", scal("V_theory"), cs("m s-1", "theory speed, Eqs. 42 and 37")),
             "dT_dem": ("case", scal("dT_dem"),
                        cs("s", "interval between the sensor-particle force maxima")),
+            "V_dem_first_max": ("case", scal("V_dem_first_max"),
+                                cs("m s-1", "the same speed from the first local maxima")),
+            "dT_dem_first_max": ("case", scal("dT_dem_first_max"),
+                                 cs("s", "the same interval between first local maxima")),
+            "v_m_dem_first_max": (("case", "sensor"),
+                                  np.array([o["v_m_dem_first_max"] for o in outs]),
+                                  cs("m s-1", "first local maximum of the sensor velocity")),
             "v_m_theory": ("case", scal("v_m_theory"), cs("m s-1", "v_m of Eq. 42")),
             "v_m_dem": (("case", "sensor"), np.array([o["v_m_dem"] for o in outs]),
                         cs("m s-1", "first-hump maximum velocity of the sensor particle")),
