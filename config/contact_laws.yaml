@@ -22,6 +22,22 @@ contact_laws:
       nonlinear: true       # total Lagrangian: the wall's rotations soften thin rings
       yield_stress: 2.70e+8 # Pa, App. J ("typically around 270 MPa")
 
+    # The text's set-up as it ran it (sec. 4.1.1.1, Fig. 23(b)): the two tubes inside a
+    # 3D-printed box of inner width 19.10 mm, rigid frictionless side walls 25 um from
+    # each tube (granular.mechanics.box); the chain experiment's guide has 19.50 mm.
+    # Chapter 4.1's chains read it beside the free law (ch4_hc readings, `boxed`).
+    tubes_al6061_boxed:
+      kind: tube
+      material: al6061_ch4
+      a: 0.01905
+      length: 0.01905
+      r_over_t: [1, 2, 4, 5.77, 16, 20]
+      setup_range: 3.0e-4
+      points: 16
+      nonlinear: true
+      yield_stress: 2.70e+8
+      box: {inner: 0.01910, guide: 0.01950}
+
     # Chapter 5 thickness mismatch (sec. 5.1.2, Figs. 46, 47): brass tubes, t1,3 =
     # 3.175 mm (R/t = 3), t2 down to t1,3 / 5.33 (R/t = 16). The chains' contact forces
     # span 0.01 N (a wave's foot) to a few hundred N (the wall), so the curve is sampled
@@ -51,6 +67,19 @@ contact_laws:
       nonlinear: true
       yield_stress: 3.0e+8
 
+    # Chapter 5, the other reading of the outer parts (solid, t1,3 = R): tuning tubes at
+    # R/t = t1,3/t2 = 1.33 ... 5.33 (R/t 4 is in tubes_brass), the Type I/II range.
+    tubes_brass_solid_outer:
+      kind: tube
+      material: brass_ch5
+      a: 0.01905
+      length: 0.01905
+      r_over_t: [1.33, 1.67, 2, 2.67, 5.33]
+      force_range: [0.01, 3000.0]
+      points: 28
+      nonlinear: true
+      yield_stress: 3.0e+8
+
     # Chapter 5 experiments, configurations 3-5 of Table 9: stainless-steel tubes (R/t = 3,
     # t1,3 = 3.175 mm as the FE model's, our choice) and aluminum tubes of the tuning
     # part at t1,3 / t2 = 0.96, 1.85, 2.45 (R/t = 2.88, 5.55, 7.35); the steel sphere
@@ -75,6 +104,18 @@ contact_laws:
       points: 24
       nonlinear: true
       yield_stress: 2.70e+8  # Pa, 6061-T6 as Chapter 4.1 (App. J); the alloy is not stated
+    # the same in the solid reading of the outer parts (t1,3 = R): R/t2 = t1,3/t2 for
+    # configurations 4 and 5 (configuration 3's 0.96 would need t2 > R)
+    tubes_al_ch5_solid_outer:
+      kind: tube
+      material: al_ch5
+      a: 0.01905
+      length: 0.01905
+      r_over_t: [1.85, 2.45]
+      force_range: [0.01, 1000.0]
+      points: 24
+      nonlinear: true
+      yield_stress: 2.70e+8
 
     # Chapter 2 core-shell particles, zeta = t/R over the Fig. 8 sweep and the Table 1
     # validation pair (0.55 S-W, 0.57 W-S).

@@ -13,6 +13,17 @@ contact_laws:
       points: 6
       nonlinear: true
       yield_stress: 2.70e+8
+    tubes_al6061_boxed:
+      kind: tube
+      material: al6061_ch4
+      a: 0.01905
+      length: 0.01905
+      r_over_t: [2, 5.77, 20]
+      setup_range: 3.0e-4
+      points: 6
+      nonlinear: true
+      yield_stress: 2.70e+8
+      box: {inner: 0.01910, guide: 0.01950}
     tubes_brass:
       kind: tube
       material: brass_ch5
@@ -31,6 +42,16 @@ contact_laws:
       r_over_t: [8]
       force_range: [0.01, 300.0]
       points: 12
+      nonlinear: true
+      yield_stress: 3.0e+8
+    tubes_brass_solid_outer:
+      kind: tube
+      material: brass_ch5
+      a: 0.01905
+      length: 0.01905
+      r_over_t: [1.33, 2, 2.67]
+      force_range: [0.01, 3000.0]
+      points: 14
       nonlinear: true
       yield_stress: 3.0e+8
     tubes_steel_ch5:
@@ -53,6 +74,16 @@ contact_laws:
       points: 12
       nonlinear: true
       yield_stress: 2.70e+8
+    tubes_al_ch5_solid_outer:
+      kind: tube
+      material: al_ch5
+      a: 0.01905
+      length: 0.01905
+      r_over_t: [1.85, 2.45]
+      force_range: [0.01, 1000.0]
+      points: 12
+      nonlinear: true
+      yield_stress: 2.70e+8
     core_shell_ch2:
       kind: core_shell
       configurations: [S, W, S-W, W-S]
@@ -60,7 +91,7 @@ contact_laws:
       weak: {material: nylon_ch2}
       a: 0.01905
       length: 0.01905
-      zeta: [0.1, 0.55, 0.57, 1.0]
+      zeta: [0.1, 0.55, 0.57, 1.0, 5.0]
       force_range: [0.05, 3000.0]
       fit_range: [5.0, 500.0]
       points: 16

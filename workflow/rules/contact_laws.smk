@@ -25,14 +25,15 @@ target(
     title="Contact laws",
     studies={**{f: _family(f) for f in _CL["families"]},
              "mesh_study": Study({**_CL["mesh_study"], "mesh": _CL["mesh"]})},
-    figures={"fig24a": _fig(["tubes_al6061"], "fig24a"),
+    figures={"fig24a": _fig(["tubes_al6061", "tubes_al6061_boxed"], "fig24a"),
              "fig28": _fig(["tubes_al6061"], "fig28"),
              "fig54m": _fig(["core_shell_ch2"], "fig54m")},
     tables={
         **{f: Table([f], func="table_tubes" if _CL["families"][f]["kind"] == "tube"
                     else "table_composites") for f in _CL["families"]},
         "mesh_study": Table(["mesh_study"], func="table_mesh"),
+        "box": Table(["tubes_al6061_boxed", "tubes_al6061"], func="table_box", paper=True),
     },
-    values=Values(["tubes_al6061", "core_shell_ch2"]),
+    values=Values(["tubes_al6061", "core_shell_ch2", "tubes_al6061_boxed"]),
     paper=paper_values_of("ch4_hc", "ch2"),
 )

@@ -27,6 +27,14 @@ definitions:
       points: {type: integer, minimum: 3, maximum: 200}
       nonlinear: {type: boolean}
       yield_stress: {$ref: "#/definitions/positive"}
+      box:
+        type: object
+        description: the set-up's box (rigid frictionless side walls); inner widths [m]
+        properties:
+          inner: {$ref: "#/definitions/positive"}
+          guide: {$ref: "#/definitions/positive"}
+        required: [inner]
+        additionalProperties: false
     required: [kind, material, a, length, r_over_t, points, yield_stress]
     oneOf:
       - {required: [setup_range]}

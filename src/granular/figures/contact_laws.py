@@ -17,7 +17,7 @@ import xarray as xr
 
 from granular.figures.plotting import panel_title, plt, save, write_table
 
-__all__ = ["fig24a", "fig28", "fig54m", "table_tubes", "table_composites",
+__all__ = ["table_box", "fig24a", "fig28", "fig54m", "table_tubes", "table_composites",
            "table_mesh", "values"]
 
 FE = "plane-strain FE (granular.mechanics)"
@@ -42,41 +42,75 @@ def _geometry(ds: xr.Dataset, rt: float) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- tubes
-def fig24a(tubes: xr.Dataset, stem: str | Path, paper: dict | None = None,
-           r_over_t: float = 5.77) -> None:
+def fig24a(tubes: xr.Dataset, boxed: xr.Dataset, stem: str | Path,
+           paper: dict | None = None, r_over_t: float = 5.77) -> None:
     """Fig. 24(a) analogue: (a) F against the set-up's platen displacement at
-    R/t = 5.77 with the power-law fit (the text's experimental curves are not
-    available); (b) the secant stiffness F/D, where an exponent below one shows as a
-    falling line."""
+    R/t = 5.77 with the power-law fit, free and inside the text's box (rigid side walls
+    25 um from each tube; the text's experimental curves are not available); (b) the
+    secant stiffness F/D, where an exponent below one shows as a falling line."""
     g = _geometry(tubes, r_over_t)
-    D = 4.0 * g.w.values  # set-up reading
-    F = g.force.values
-    k, n = float(g.k_setup), float(g.n)
+    gb = _geometry(boxed, r_over_t)
     ref = _pv(paper, "ch4.n_rt5.77")
-    Df = np.linspace(D[0] * 0.5, D[-1], 200)
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.0, 3.4), constrained_layout=True)
-    for ax, y, yf, lab in ((a1, F, k * Df**n, "force F (N)"),
-                           (a2, F / D / 1e6, k * Df ** (n - 1) / 1e6,
-                            "secant stiffness F/D (N/um)")):
-        ax.plot(1e3 * D, y, "o", ms=4, color="C0", label=f"FE, R/t = {r_over_t:g}")
-        ax.plot(1e3 * Df, yf, "-", color="C2",
-                label=f"F = k D$^n$, n = {n:.3f} (ln F on ln D)")
-        if ref is not None:
-            scale = F[-1] / D[-1] ** ref
-            yr = scale * Df**ref if ax is a1 else scale * Df ** (ref - 1) / 1e6
-            ax.plot(1e3 * Df, yr, ":", color="0.3",
-                    label=f"text's n = {ref:g} (through the last FE point)")
-        ax.set(xlabel="platen-to-platen displacement D of two cylinders (mm)",
-               ylabel=lab, xlim=(0, None))
-    a1.set_ylim(0, None)
-    a1.legend(loc="upper left", fontsize=7, frameon=False)
-    a2.text(0.97, 0.05, f"least squares of F: n = {float(g.n_force_fit):.4f}",
-            transform=a2.transAxes, ha="right", fontsize=7)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.8), constrained_layout=True)
+    for ds_g, col, mk, name in ((g, "C0", "o", "free"), (gb, "C3", "s", "in the box")):
+        D = 4.0 * ds_g.w.values  # set-up reading
+        F = ds_g.force.values
+        k, n = float(ds_g.k_setup), float(ds_g.n)
+        Df = np.linspace(D[0] * 0.5, D[-1], 200)
+        for ax, y, yf in ((a1, F, k * Df**n), (a2, F / D / 1e6, k * Df ** (n - 1) / 1e6)):
+            ax.plot(1e3 * D, y, mk, ms=4, color=col, label=f"FE {name}")
+            ax.plot(1e3 * Df, yf, "-", color=col, lw=1,
+                    label=f"fit {name}: n = {n:.3f}")
+    Dt = float(gb.D_touch_box)
+    for ax in (a1, a2):
+        if np.isfinite(Dt):
+            ax.axvline(1e3 * Dt, color="C3", ls="--", lw=0.8,
+                       label=f"box walls first touched (D = {1e3 * Dt:.3f} mm)")
+        ax.set(xlabel="platen-to-platen displacement D of two tubes (mm)", xlim=(0, None))
+    if ref is not None:
+        a1.plot([], [], " ", label=f"text: n = {ref:g} (box, fit over 0-0.30 mm)")
+    a1.set(ylabel="force F (N)", ylim=(0, None))
+    a2.set(ylabel="secant stiffness F/D (N/um)")
+    a1.legend(loc="upper left", fontsize=6.5, frameon=False)
+    a2.legend(loc="upper left", fontsize=6.5, frameon=False)
     panel_title(a1, "(a)")
     panel_title(a2, "(b)")
-    fig.suptitle(f"two 6061-T6 tubes, R/t = {r_over_t:g}, between rigid platens; {FE}",
+    fig.suptitle(f"two 6061-T6 tubes, R/t = {r_over_t:g}, between rigid platens, free and "
+                 f"in a box of inner width {1e3 * boxed.attrs['box_inner']:.2f} mm; {FE}",
                  fontsize=8)
     save(fig, stem)
+
+
+def table_box(boxed: xr.Dataset, tubes: xr.Dataset, stem: str | Path,
+              paper: dict | None = None) -> pd.DataFrame:
+    """The set-up in the text's box: when the walls are touched and how the fitted
+    exponent changes, per R/t."""
+    rows = []
+    for geo in boxed.geometry.values:
+        b = boxed.sel(geometry=geo)
+        rt = float(b.r_over_t)
+        free = _geometry(tubes, rt) if rt in tubes.r_over_t.values else None
+        rows.append({
+            "R/t": rt,
+            "n in the box": float(b.n),
+            "n free, same mesh": float(b.n_free_same_mesh),
+            "n free (tubes_al6061)": None if free is None else float(free.n),
+            "box walls touched at D (mm)": 1e3 * float(b.D_touch_box),
+            "guide walls touched at D (mm)": 1e3 * float(b.D_touch_guide),
+            "wall force at the end (N)": float(b.wall_force.values[-1]),
+            "force at the end, box / free": float(b.force.values[-1]
+                                                  / b.force_free.values[-1]),
+            "side bulge at the end, free (um)": 1e6 * float(b.bulge_free.values[-1]),
+        })
+    ref = _pv(paper, "ch4.n_rt5.77")
+    note = (f"{FE}: two tubes between rigid platens inside rigid frictionless side walls "
+            f"{1e6 * boxed.attrs['box_clearance']:.0f} um from each tube (box inner width "
+            f"{1e3 * boxed.attrs['box_inner']:.2f} mm, sec. 4.1.1.1); the guide of the "
+            f"chain experiment has {1e3 * boxed.attrs['guide_inner']:.2f} mm. Touched at: "
+            "the set-up displacement at which the free tube's side point reaches the wall "
+            "(blank: not within the 0.30 mm)."
+            + (f" Text: n = {ref:g} at R/t = 5.77." if ref is not None else ""))
+    return write_table(pd.DataFrame(rows), stem, note)
 
 
 def fig28(tubes: xr.Dataset, stem: str | Path, paper: dict | None = None,
@@ -254,13 +288,15 @@ def table_mesh(mesh: xr.Dataset, stem: str | Path) -> pd.DataFrame:
 
 
 # ----------------------------------------------------------------------------- values
-def values(tubes: xr.Dataset, cs: xr.Dataset) -> dict:
-    """Pipeline values for the paper-vs-pipeline table (``<id>@mechanics`` rows)."""
+def values(tubes: xr.Dataset, cs: xr.Dataset, boxed: xr.Dataset | None = None) -> dict:
+    """Pipeline values for the paper-vs-pipeline table (``<id>@mechanics`` rows, and
+    ``ch4.n_rt5.77@boxed``: the set-up inside the text's box)."""
     out = {
         "ch4.n_rt5.77": {
             "value": float(_geometry(tubes, 5.77).n),
             "note": (f"{FE}, two tubes between platens, ln F on ln D over 0-0.30 mm "
-                     f"(least squares of F: {float(_geometry(tubes, 5.77).n_force_fit):.4f})"),
+                     f"(least squares of F: {float(_geometry(tubes, 5.77).n_force_fit):.4f})"
+                     "; the free set-up (Fig. 24(a) shows the boxed one beside it)"),
         },
         "ch4.n_solid": {
             "value": float(_geometry(tubes, 1.0).n),
@@ -273,4 +309,14 @@ def values(tubes: xr.Dataset, cs: xr.Dataset) -> dict:
         "value": float(g.n_free),
         "note": f"{FE}, two W-S cylinders (zeta 0.57), free fit over {lo:g}-{hi:g} N",
     }
+    if boxed is not None and 5.77 in boxed.r_over_t.values:
+        b = _geometry(boxed, 5.77)
+        Dt = float(b.D_touch_box)
+        out["ch4.n_rt5.77@boxed"] = {
+            "value": float(b.n),
+            "note": f"{FE}, the set-up inside the text's box (side walls "
+                    f"{1e6 * boxed.attrs['box_clearance']:.0f} um from each tube): walls "
+                    + (f"first touched at D = {1e3 * Dt:.3f} mm" if np.isfinite(Dt) else
+                       "not touched within 0.30 mm")
+                    + f"; free on the same mesh n = {float(b.n_free_same_mesh):.4f}"}
     return out

@@ -13,6 +13,13 @@ see :mod:`granular.mechanics.cylinders`) and the power laws fitted on them.
   fitted by least squares of ln F on ln D (``n``, ``k_setup``) and of F itself
   (``n_force_fit``). The link and wall coefficients follow as ``2^n`` and ``4^n`` times
   ``k_setup``.
+* Tubes in a box (a tube block with ``box: {inner, guide}``): the text's set-up, the
+  two tubes inside a box of inner width ``inner`` (19.10 mm, sec. 4.1.1.1): rigid
+  frictionless side walls at ``(inner - a)/2`` from each side
+  (:mod:`granular.mechanics.box`). The curve and its fits are the boxed ones (a chain
+  reads them as any calibration); beside them the free curve on the same mesh, the
+  walls' force, the side point's bulge, and the set-up displacement at which the
+  box's walls and the chain's guide (``guide``, 19.50 mm) are first touched.
 * Composites: the force range of the Chapter 2 chains (``force_range``), sampled
   log-uniformly, and the effective modulus that Palmgren's law (Eq. 17, exponent
   10/9) needs to match the mechanics over ``fit_range`` (least squares of ln F with
@@ -35,6 +42,7 @@ from granular.base.materials import Material, load_materials
 from granular.base.version import __version__
 from granular.io.dataset import git_commit
 from granular.io.progress import progress
+from granular.mechanics import box as mbox
 from granular.mechanics import cylinders as cyl
 from granular.physics import composite as C
 
@@ -137,13 +145,24 @@ def tubes(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset
     npts = int(cfg["points"])
     nonlinear = bool(cfg.get("nonlinear", True))
     Y = float(cfg["yield_stress"])
-    curves = _tube_curves(cfg, mat, a, length, rts, w, nonlinear)
+    boxed = None
+    if "box" in cfg:
+        boxed = _boxed_curves(cfg, mat, a, length, rts, w, nonlinear)
+        curves = [b.boxed for b in boxed]
+    else:
+        curves = _tube_curves(cfg, mat, a, length, rts, w, nonlinear)
     Ds = [cyl.SETUP * c.w for c in curves]  # each curve's own set-up displacements
     # the small-strain model beside it, to show what the wall's rotations change
-    small = [cyl.fit_power(Dc, cyl.compress(c.section, c.w, nonlinear=False,
-                                            stresses=False, **_mesh(cfg)).force)[1]
-             for c, Dc in zip(curves, Ds, strict=True)] if nonlinear else [
-                 cyl.fit_power(Dc, c.force)[1] for c, Dc in zip(curves, Ds, strict=True)]
+    if boxed is not None:  # the boxed small-strain model on the same mesh
+        small = [cyl.fit_power(Dc, mbox.compress_boxed(
+            c.section, c.w, b.clearance, nonlinear=False, stresses=False,
+            **_mesh(cfg)).boxed.force)[1] if nonlinear else cyl.fit_power(Dc, c.force)[1]
+            for b, c, Dc in zip(boxed, curves, Ds, strict=True)]
+    else:
+        small = [cyl.fit_power(Dc, cyl.compress(c.section, c.w, nonlinear=False,
+                                                stresses=False, **_mesh(cfg)).force)[1]
+                 for c, Dc in zip(curves, Ds, strict=True)] if nonlinear else [
+                     cyl.fit_power(Dc, c.force)[1] for c, Dc in zip(curves, Ds, strict=True)]
     fits = [cyl.fit_power(Dc, c.force, "log") for c, Dc in zip(curves, Ds, strict=True)]
     ffits = [cyl.fit_power(Dc, c.force, "force") for c, Dc in zip(curves, Ds, strict=True)]
     n = np.array([f[1] for f in fits])
@@ -175,10 +194,19 @@ def tubes(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset
          },
         coords={"geometry": [f"R/t={rt:g}" for rt in rts], "point": np.arange(npts)},
     )
+    if boxed is not None:
+        ds = ds.assign(_box_vars(boxed, Ds, cfg, a))
     ds.attrs.update(_attrs(f"tubes {cfg['material']}", curves, t0, cfg))
     ds.attrs.update({"material": cfg["material"], "E": mat.E, "nu": mat.nu,
                      "rho": mat.rho, "a": a, "length": length,
                      "yield_stress": Y})
+    if boxed is not None:
+        ds.attrs.update({"box_inner": float(cfg["box"]["inner"]),
+                         "box_clearance": float(boxed[0].clearance),
+                         "guide_inner": float(cfg["box"].get("guide", np.nan)),
+                         "model": "plane-strain P2 finite elements, one cylinder between "
+                                  "two rigid frictionless flats inside rigid frictionless "
+                                  "side walls (quarter section), granular.mechanics.box"})
     if D is None:
         ds.attrs.update({"force_range": [float(f) for f in cfg["force_range"]],
                          "fit": "least squares of ln F on ln D over the sampled points "
@@ -187,6 +215,58 @@ def tubes(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset
         ds.attrs.update({"setup_range": float(cfg["setup_range"]),
                          "fit": "least squares of ln F on ln D over D in (0, setup_range]"})
     return ds
+
+
+def _boxed_curves(cfg: dict, mat: Material, a: float, length: float, rts: list[float],
+                  w: np.ndarray | None, nonlinear: bool) -> list[mbox.BoxedCurve]:
+    """One boxed and one free FE curve per R/t, on one mesh each (the set-up's w)."""
+    if w is None:
+        raise SceneError("contact_laws.box", "a boxed family samples the set-up's range "
+                                             "(setup_range), not a force_range")
+    box = cfg["box"]
+    try:
+        c = mbox.clearance_of(float(box["inner"]), a)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise SceneError("contact_laws.box.inner", f"must be the box's inner width [m], "
+                                                   f">= a = {a} m ({exc})") from None
+    out = []
+    for rt in progress(rts, f"tubes {cfg['material']} in the box"):
+        out.append(mbox.compress_boxed(cyl.tube(mat, a, length, rt), w, c,
+                                       nonlinear=nonlinear, **_mesh(cfg)))
+    return out
+
+
+def _box_vars(boxed: list[mbox.BoxedCurve], Ds: list[np.ndarray], cfg: dict, a: float
+              ) -> dict:
+    """The box's extra variables: the free curve on the same mesh and its fit, the
+    walls' force, the bulge, where the box's and the guide's walls are first touched."""
+    guide = cfg["box"].get("guide")
+    c_guide = mbox.clearance_of(float(guide), a) if guide is not None else np.nan
+    dims, g = ("geometry", "point"), ("geometry",)
+    fits = [cyl.fit_power(Dc, b.free.force, "log") for b, Dc in zip(boxed, Ds, strict=True)]
+    return {
+        "force_free": (dims, np.array([b.free.force for b in boxed]),
+                       {"units": "N", "long_name": "contact force without the side walls "
+                                                   "(the same mesh)"}),
+        "wall_force": (dims, np.array([b.wall_force for b in boxed]),
+                       {"units": "N", "long_name": "force of one side wall on the tube"}),
+        "bulge_free": (dims, np.array([b.bulge_free for b in boxed]),
+                       {"units": "m", "long_name": "outward displacement of the side point "
+                                                   "without the walls"}),
+        "bulge_boxed": (dims, np.array([b.bulge_boxed for b in boxed]),
+                        {"units": "m", "long_name": "the same inside the walls"}),
+        "n_free_same_mesh": (g, [f[1] for f in fits],
+                             {"units": "1", "long_name": "exponent without the walls, "
+                                                         "the same mesh (log fit)"}),
+        "D_touch_box": (g, [cyl.SETUP * b.w_touch() for b in boxed],
+                        {"units": "m", "long_name": "set-up displacement at which the "
+                                                    "box's walls are first touched (NaN: "
+                                                    "not within the range)"}),
+        "D_touch_guide": (g, [cyl.SETUP * b.w_touch(c_guide) for b in boxed],
+                          {"units": "m", "long_name": "the same for the chain's guide"}),
+        "elements_side": (g, [b.boxed.mesh_info["h_side"] for b in boxed],
+                          {"units": "m", "long_name": "element size at the side point"}),
+    }
 
 
 # ----------------------------------------------------------------------------- composites
