@@ -26,9 +26,9 @@ from .conftest import REPO, clone_run, dry_jobs, smk
 NUMERICS_SCENES = list(yaml.safe_load((REPO / "config" / "numerics.yaml").read_text())
                        ["numerics"]["scenes"])
 STUDY_RULES = {"ch1_study": 3, "ch2_study": 9, "ch3_study": 3, "ch4_kirigami_study": 6,
-               "ch4_hc_study": 8, "numerics_study": len(NUMERICS_SCENES),
-               # Chapter 5's CI maps: 13 in one job each, one in two chunks; 3 studies
-               "ch5_study": 16, "ch5_chunk": 2}
+               "ch4_hc_study": 9, "numerics_study": len(NUMERICS_SCENES),
+               # Chapter 5's CI maps: 15 in one job each, one in two chunks; 3 studies
+               "ch5_study": 18, "ch5_chunk": 2}
 
 
 def test_every_chapter_ran_and_a_second_run_has_nothing_to_do(ci_run):
@@ -235,9 +235,9 @@ def test_two_clean_runs_give_bitwise_identical_data(ci_run, tmp_path):
     need) gives bitwise-identical data variables and the same provenance."""
     work = gate.scratch_copy(tmp_path / "second")
     every = sorted(p.relative_to(ci_run) for p in gate.study_datasets(ci_run / "results"))
-    # chapters (ch1-3: 15, ch4_hc: 8, ch4_kirigami: 6, ch5: 14 maps and 3 studies),
-    # contact_laws (8), numerics
-    assert len(every) == 54 + len(NUMERICS_SCENES)
+    # chapters (ch1-3: 15, ch4_hc: 9, ch4_kirigami: 6, ch5: 16 maps and 3 studies),
+    # contact_laws (11), numerics
+    assert len(every) == 60 + len(NUMERICS_SCENES)
     subset = [f"results/{d}.nc" for d in REPRO_DATASETS]
     # the subset reaches every rule that the whole set of datasets needs
     assert dry_jobs(ci_run, *subset, "--forceall").keys() == dry_jobs(

@@ -60,7 +60,7 @@ target(
         "fig43": _fig(["experiments"], 43, "S"),
         "fig44": _fig(["examples", "mass"], 44, paper=True),
         "fig45": _fig(["examples", "modulus"], 45, paper=True),
-        "fig46": _fig(["examples", "thickness", "thickness_solid"], 46, paper=True),
+        "fig46": _fig(["examples", "thickness", "thickness_solid", "mass"], 46, paper=True),
         "fig47": _fig(["mass_modulus", "mass_thickness", "modulus_thickness"], 47),
         "fig48": _fig(["examples", "type2", "type2_solid"], 48, paper=True),
         "fig49": _fig(["examples"], 49),

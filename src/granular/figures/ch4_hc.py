@@ -68,7 +68,8 @@ def _map(ax, ds: xr.Dataset, case, var: str, label: str, lines: bool = True,
         peak = np.array([t[_hump_peak_index(pf[:, i], 0.2)] for i in range(pf.shape[1])])
         ax.plot(peak, ds.particle.values, "r--", lw=1.2, label="first-hump peak")
         ax.plot(front, ds.particle.values, "w:", lw=1.4, label="front (5 %)")
-        ax.legend(loc="lower right", fontsize=6.5, framealpha=0.6)
+        # upper left: the corner the incident wave has not reached yet
+        ax.legend(loc="upper left", fontsize=6.5, framealpha=0.8)
     ax.set(xlabel="time (ms)", ylabel="particle")
 
 
@@ -127,12 +128,13 @@ def fig26(vel: xr.Dataset, stem: str | Path, velocities: tuple[float, ...] = (0.
     for k, v in enumerate(velocities):
         _map(axs[0, k], vel, v, "particle_force", "particle force (N)")
         _map(axs[1, k], vel, v, "ke_star", "KE*", lines=False, cmap="magma")
-        # the input: the impactor's kinetic energy at t = 0, on the KE* scale
+        # the input: the impactor's kinetic energy at t = 0, on the KE* scale (named in
+        # the panel's title: a legend would sit on the dark map)
         e_in = float(vel.ke_input_star.sel(case=v, form="tabulated"))
         axs[1, k].plot([0.0], [1.0], "o", ms=10, mfc="none", mec="w", mew=1.5,
-                       clip_on=False, label=f"input energy: KE* = {e_in:.2f}")
-        axs[1, k].legend(loc="upper right", fontsize=6.5, framealpha=0.5)
+                       clip_on=False)
         axs[0, k].set_title(f"{v:g} m/s", fontsize=8)
+        axs[1, k].set_title(f"input (white circle): KE* = {e_in:.2f}", fontsize=8)
         panel_title(axs[0, k], "(" + "abc"[k] + ")")
         panel_title(axs[1, k], "(" + "def"[k] + ")")
     fig.suptitle(f"R/t = {vel.attrs['r_over_t']:g}, M/m = 1, N = {vel.attrs['count']}; "
@@ -227,11 +229,14 @@ def fig31(ln: xr.Dataset, stem: str | Path, paper: dict | None = None) -> None:
     panel_title(a1, "(a)")
     a2.plot(ln.position, ln.mu_star, "o", ms=3, label="DEM")
     pars = [ln.attrs[f"fit_{k}"] for k in ("mu0", "B", "b", "w")]
-    xs = np.linspace(float(ln.position.min()), float(ln.position.max()), 300)
-    a2.plot(xs, lognormal(xs, *pars), "-", label="Eq. 51 (log-normal)")
     pk, pe = ln.attrs["fit_peak"], ln.attrs["fit_peak_err"]
-    a2.plot([pk], [lognormal(np.array([pk]), *pars)[0]], "*", ms=12, color="C3",
-            label=f"peak at {pk:.2f} +- {pe:.2f} particles")
+    if np.isfinite(pk):
+        xs = np.linspace(float(ln.position.min()), float(ln.position.max()), 300)
+        a2.plot(xs, lognormal(xs, *pars), "-", label="Eq. 51 (log-normal)")
+        a2.plot([pk], [lognormal(np.array([pk]), *pars)[0]], "*", ms=12, color="C3",
+                label=f"peak at {pk:.2f} +- {pe:.2f} particles")
+    else:  # mu* falls from the first particle on: Eq. 51 has no peak to fit
+        a2.plot([], [], " ", label="mu* has no interior maximum: no Eq. 51 peak")
     ref = _pv(paper, "ch4.t8.v0.1")
     if ref is not None:
         a2.axvline(ref, color="0.5", ls=":", label=f"text: {ref:g}")

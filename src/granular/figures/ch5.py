@@ -127,11 +127,12 @@ def fig45(ex: xr.Dataset, sweep: xr.Dataset, stem: str | Path, paper: dict | Non
             ("ch5.modulus_limit", 90.0, "limit near 90"), log=True)
 
 
-def fig46(ex: xr.Dataset, sweep: xr.Dataset, solid: xr.Dataset, stem: str | Path,
-          paper: dict | None = None) -> None:
+def fig46(ex: xr.Dataset, sweep: xr.Dataset, solid: xr.Dataset, mass: xr.Dataset,
+          stem: str | Path, paper: dict | None = None) -> None:
     """Fig. 46: thickness mismatch in both readings of the outer parts; (a) force map
     at t1,3/t2 = 2.67 with R/t = 3 outer tubes (and (a') with solid ones where the
-    examples hold it), (b) alpha_c over the ratio, both readings."""
+    examples hold it), (b) alpha_c over the ratio, both readings (the solid reading's
+    ratio 1 is the uniform solid chain, the mass map's member at ratio 1)."""
     have_solid = "thickness2.67_solid" in ex.case.values
     fig = plt.figure(figsize=(10.5, 6.4 if have_solid else 3.6), constrained_layout=True)
     gs = fig.add_gridspec(2 if have_solid else 1, 2, width_ratios=[1.25, 1])
@@ -142,19 +143,26 @@ def fig46(ex: xr.Dataset, sweep: xr.Dataset, solid: xr.Dataset, stem: str | Path
         _force_map(fig.add_subplot(gs[1, 0]), ex, "thickness2.67_solid",
                    "(a') t1,3/t2 = 2.67, outer solid, tuning R/t 2.67")
     a2 = fig.add_subplot(gs[:, 1])
-    for ds, col, mk, lab in ((sweep, "C0", "o-", "outer R/t = 3 tubes (t1,3 = 3.175 mm)"),
-                             (solid, "C2", "D-", "outer solid (t1,3 = R)")):
-        xs = ds.thickness.values
+    try:
+        k1 = _at(mass, mass=1.0)
+        uniform = (np.array([1.0]), _alpha(mass, "first")[[k1]], _alpha(mass, "max")[[k1]])
+    except KeyError:
+        uniform = (np.array([]), np.array([]), np.array([]))
+    for ds, col, mk, lab, extra in (
+            (sweep, "C0", "o-", "outer R/t = 3 tubes (t1,3 = 3.175 mm)", None),
+            (solid, "C2", "D-", "outer solid (t1,3 = R)", uniform)):
+        xs, af, am = ds.thickness.values, _alpha(ds, "first"), _alpha(ds, "max")
+        if extra is not None:
+            xs, af, am = (np.concatenate([extra[0], xs]), np.concatenate([extra[1], af]),
+                          np.concatenate([extra[2], am]))
         o = np.argsort(xs)
-        a2.plot(xs[o], _alpha(ds, "first")[o], mk, color=col, ms=4,
-                label=f"{lab}, first hump")
-        a2.plot(xs[o], _alpha(ds, "max")[o], ":", color=col, lw=1,
-                label=f"{lab}, run maxima")
+        a2.plot(xs[o], af[o], mk, color=col, ms=4, label=f"{lab}, first hump")
+        a2.plot(xs[o], am[o], ":", color=col, lw=1, label=f"{lab}, run maxima")
     pv = _pv(paper, "ch5.thickness_2.67")
     if pv is not None:
         a2.plot([8.0 / 3.0], [pv], "r*", ms=11, label=f"text: {pv:g} at 2.67")
     a2.set(xlabel="thickness ratio t1,3 / t2", ylabel="compression ratio F3/F1")
-    a2.legend(fontsize=6.5, frameon=False, loc="upper right")
+    a2.legend(fontsize=6.5, frameon=False, loc="lower left")
     panel_title(a2, "(b) alpha_c over the ratio, two readings")
     fig.suptitle(f"Thickness mismatch; {MODEL}; the solid reading's outer links are "
                  "Palmgren, its interfaces Palmgren half + tube half in series", fontsize=8)
@@ -226,7 +234,7 @@ def fig48(ex: xr.Dataset, t2: xr.Dataset, t2s: xr.Dataset, stem: str | Path,
             sub = ds.isel(member=np.flatnonzero(sel))
             _contour_map(ax, sub, "mass", "modulus", z[sel], "m1,3 / m2", "E1,3 / E2",
                          f"(b{tick}{k + 1}) t1,3/t2 = {th:.2f}, {label}")
-    fig.suptitle(f"Type II coupling; {MODEL}; bound: a sqrt(k_max/m) at the part's largest "
+    fig.suptitle(f"Type II coupling; {MODEL}\nbound: a sqrt(k_max/m) at the part's largest "
                  "force" + (f"; text: alpha_c = {z_ref:g} at m 10, E 20, t 2" if z_ref
                             else ""), fontsize=8)
     save(fig, stem)
