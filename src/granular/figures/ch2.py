@@ -403,9 +403,10 @@ def mechanics_values(mech: xr.Dataset, sw: xr.Dataset) -> dict:
         out["ch2.shell_def_sw_zeta5@mechanics"] = {
             "value": float(mech.attrs["shell_compression_particle1"]),
             "note": f"{fe}: particle 1 of the S-W chain at zeta = "
-                    f"{mech.attrs['shell_zeta']:g}, max over time of its two half "
-                    "compressions w(F) from the FE curve at its two contacts' forces (the "
-                    "whole particle's compression, core and shell)"
+                    f"{mech.attrs['shell_zeta']:g}, max over time of the FE curve's half "
+                    "compression at the first link's force plus the particle's share "
+                    f"({mech.attrs['shell_striker_share']:.2f}) of the striker's Hertz "
+                    "approach, as the reduced model reads it"
                     + ("; forces beyond the calibration" if int(mech.attrs.get(
                         "shell_beyond_calibration", 0)) else "")}
     sand = sw

@@ -877,9 +877,10 @@ def mechanics(cfg: dict, materials: dict[str, Material] | None = None,
     * Fig. 7's chains (``maps``: S-W and W-S at its zeta, every contact recorded):
       F_m and L_s over its region;
     * particle 1 of the S-W chain at ``shell_zeta`` (5, the text's shell deformation):
-      its diametral compression from the FE curve, ``max_t [w(F_0(t)) + w(F_1(t))]``
-      with w the calibration's half compression at the force of each of its two
-      contacts (the striker's and the first link's);
+      its compression as the reduced layer model reads it, ``max_t [w(F_1(t)) + s
+      delta_H(F_0(t))]``: the calibration's half compression w at the first link's
+      force, plus the particle's share s of the striker's Hertz approach delta_H (by
+      the two bodies' compliances);
     * the Fig. 11 sweep (``zeta_star``) for S-W-S and W-S-W with the sandwich
       calibration, where it is given.
 
@@ -1000,8 +1001,18 @@ def mechanics(cfg: dict, materials: dict[str, Material] | None = None,
         w_of = PchipInterpolator(np.concatenate([[0.0], g.force.values]),
                                  np.concatenate([[0.0], g.w.values]), extrapolate=True)
         F = np.clip(res.contact_force, 0.0, None)
-        comp = w_of(F[:, 0]) + w_of(F[:, 1])
+        # as the reduced layer model reads particle 1 (granular.physics.composite): half
+        # the first link's approach (one half compression w of the FE curve) plus the
+        # particle's share of the striker's Hertz approach, by the two bodies'
+        # compliances (1 - nu^2)/E (the particle's: the FE-equivalent modulus)
+        K_hz = float(sc.system.law(0).K)
+        st = _table(cfg)[cfg["striker"]["material"]]
+        s_sph = (1.0 - st.nu**2) / st.E
+        s_cyl = (1.0 - float(g.nu_shell) ** 2) / float(g.E_e_homogeneous)
+        share = s_cyl / (s_sph + s_cyl)
+        comp = w_of(F[:, 1]) + share * (F[:, 0] / K_hz) ** (2.0 / 3.0)
         extra_attrs["shell_compression_particle1"] = float(np.max(comp))
+        extra_attrs["shell_striker_share"] = share
         extra_attrs["shell_zeta"] = float(zs)
         extra_attrs["shell_beyond_calibration"] = int(F.max() > float(g.force.values[-1]))
     # Fig. 11 with the sandwich calibration
