@@ -29,23 +29,53 @@ from __future__ import annotations
 import hashlib
 import inspect
 import string
+import types
 from types import SimpleNamespace
 from typing import Any
 
 import numba as nb
+from llvmlite import ir
+from numba.core import types as nbtypes
+from numba.extending import intrinsic
 
 from granular.laws import registry
 from granular.laws.base import FUNCTIONS, LawKind
 
-__all__ = ["dispatch", "source", "fingerprint", "LOOPS"]
+__all__ = ["dispatch", "source", "fingerprint", "nonneg", "LOOPS"]
+
+
+@intrinsic
+def nonneg(typingctx, i):  # noqa: ARG001 - numba's intrinsic signature
+    """The int64 ``i``, with the promise to LLVM that it is >= 0 (``llvm.assume``).
+
+    numba supports negative indices (from the end), so every ``a[i]`` with an ``i`` that
+    LLVM cannot prove non-negative costs a compare and a select, and an index loop with
+    them does not vectorize (measured: a by-index bond loop 2.5 against 1.05 ns per
+    link). Only for indices that cannot be negative (link and body indices, which
+    :class:`~granular.core.system.System` checks, and the kernel's own offsets): a
+    negative one would be undefined behaviour.
+    """
+    if not isinstance(i, nbtypes.Integer) or not i.signed or i.bitwidth != 64:
+        return None
+
+    def codegen(context, builder, sig, args):  # noqa: ARG001
+        x = args[0]
+        assume = builder.module.declare_intrinsic(
+            "llvm.assume", fnty=ir.FunctionType(ir.VoidType(), [ir.IntType(1)]))
+        builder.call(assume, [builder.icmp_signed(">=", x, ir.Constant(x.type, 0))])
+        return x
+
+    return nbtypes.int64(nbtypes.int64), codegen
 
 #: The generated loop functions the kernel calls, by name.
-LOOPS = ("each_force_chain", "each_force_scatter", "each_force_scatter_idx", "each_energy",
-         "each_energy_sum", "each_commit")
+LOOPS = ("each_force_chain", "each_force_scatter", "each_force_scatter_idx",
+         "each_force_chain_idx", "each_energy", "each_energy_sum", "each_commit")
 
 # ------------------------------------------------------------------------- templates
 # ${k}: the kind's code; ${name}: its name; ${gap}: " - gg[j]" (or " - gap[l]") for a
-# contact, "" for a bond, which ignores the gap.
+# contact, "" for a bond, which ignores the gap. nonneg(i) tells LLVM that an index is
+# >= 0 (all link and body indices are: System checks them): numba's support of
+# negative indices otherwise costs a compare and a select per array access.
 
 _DISPATCH_BRANCH = """\
     ${kw} kind == ${k}:
@@ -76,10 +106,10 @@ def each_force_scatter__k${k}(u, left, right, P, S, gap, lo, hi, F, f, dmax, tra
     gg = gap[lo:hi]
     dm = dmax[lo:hi]
     for j in range(FF.size):
-        a = ll[j]
-        b = rr[j]
+        a = nonneg(ll[j])
+        b = nonneg(rr[j])
         d = u[a] - u[b]${gap}
-        Fl = k${k}_force_inl(P, S, lo + j, d)
+        Fl = k${k}_force_inl(P, S, nonneg(lo + j), d)
         FF[j] = Fl
         f[a] -= Fl
         f[b] += Fl
@@ -94,7 +124,8 @@ def each_energy__k${k}(u, left, right, P, S, gap, lo, hi, member_l, pe):  # ${na
     gg = gap[lo:hi]
     mm = member_l[lo:hi]
     for j in range(ll.size):
-        pe[mm[j]] += k${k}_energy_inl(P, S, lo + j, u[ll[j]] - u[rr[j]]${gap})
+        pe[mm[j]] += k${k}_energy_inl(P, S, nonneg(lo + j),
+                                      u[nonneg(ll[j])] - u[nonneg(rr[j])]${gap})
 """
 
 _ENERGY_SUM = """\
@@ -104,7 +135,7 @@ def each_energy_sum__k${k}(u, left, right, P, S, gap, lo, hi):  # ${name}
     gg = gap[lo:hi]
     pe = 0.0
     for j in range(ll.size):
-        pe += k${k}_energy_inl(P, S, lo + j, u[ll[j]] - u[rr[j]]${gap})
+        pe += k${k}_energy_inl(P, S, nonneg(lo + j), u[nonneg(ll[j])] - u[nonneg(rr[j])]${gap})
     return pe
 """
 
@@ -112,14 +143,27 @@ _FORCE_SCATTER_IDX = """\
 def each_force_scatter_idx__k${k}(u, left, right, P, S, gap, order, lo, hi, F, f, dmax,
                                   track):  # ${name}
     for q in range(lo, hi):
-        l = order[q]
-        a = left[l]
-        b = right[l]
+        l = nonneg(order[nonneg(q)])
+        a = nonneg(left[l])
+        b = nonneg(right[l])
         d = u[a] - u[b]${gap}
         Fl = k${k}_force_inl(P, S, l, d)
         F[l] = Fl
         f[a] -= Fl
         f[b] += Fl
+        if track:
+            dmax[l] = max(dmax[l], d)
+"""
+
+# a plain chain whose kinds interleave (layered particles): link l joins bodies l and
+# l + 1, so the link forces alone are formed kind by kind and the body forces gathered
+# from them afterwards (the gather's sums are the scatter's: see kernel.advance)
+_FORCE_CHAIN_IDX = """\
+def each_force_chain_idx__k${k}(u, P, S, gap, order, lo, hi, F, dmax, track):  # ${name}
+    for q in range(lo, hi):
+        l = nonneg(order[nonneg(q)])
+        d = u[l] - u[l + 1]${gap}
+        F[l] = k${k}_force_inl(P, S, l, d)
         if track:
             dmax[l] = max(dmax[l], d)
 """
@@ -131,16 +175,16 @@ def each_force_scatter_idx__k${k}(u, left, right, P, S, gap, order, lo, hi, F, f
 _COMMIT = """\
 def each_commit__k${k}(u, left, right, P, S, gap_eff, order, lo, hi, acc, ml):  # ${name}
     for q in range(lo, hi):
-        l = order[q]
-        d = u[left[l]] - u[right[l]] - gap_eff[l]
+        l = nonneg(order[nonneg(q)])
+        d = u[nonneg(left[l])] - u[nonneg(right[l])] - gap_eff[l]
 ${save}
-        k${k}_update(P, S, l, d)
+        k${k}_update_inl(P, S, l, d)
         if ${moved}:
 ${new}
 ${restore}
             e0 = k${k}_energy_inl(P, S, l, d)
 ${commit}
-            acc[ml[l], 0] += e0 - k${k}_energy_inl(P, S, l, d)
+            acc[nonneg(ml[l]), 0] += e0 - k${k}_energy_inl(P, S, l, d)
 """
 
 # a dispatch over the kinds present (kstart[k] < kstart[k + 1]) for the by-index loops
@@ -208,8 +252,9 @@ def _loops_source(ks: tuple[LawKind, ...]) -> str:
         for tpl in (_FORCE_CHAIN, _FORCE_SCATTER, _ENERGY, _ENERGY_SUM):
             out.append(_fill(tpl, k=i, name=kd.name, gap=gap) + "\n")
     for i, kd in enumerate(ks):
-        out.append(_fill(_FORCE_SCATTER_IDX, k=i, name=kd.name,
-                         gap="" if kd.bonded else " - gap[l]") + "\n")
+        for tpl in (_FORCE_SCATTER_IDX, _FORCE_CHAIN_IDX):
+            out.append(_fill(tpl, k=i, name=kd.name,
+                             gap="" if kd.bonded else " - gap[l]") + "\n")
     for i, kd in enumerate(ks):
         if kd.n_state:
             out.append(_fill(
@@ -224,7 +269,9 @@ def _loops_source(ks: tuple[LawKind, ...]) -> str:
          "u, left, right, P, S, gap_eff, order, kstart[{k}], kstart[{k1}], acc, ml", True),
         ("each_force_scatter_idx", "u, left, right, P, S, gap, order, kstart, F, f, dmax, "
          "track", "u, left, right, P, S, gap, order, kstart[{k}], kstart[{k1}], F, f, dmax, "
-         "track", False))
+         "track", False),
+        ("each_force_chain_idx", "u, P, S, gap, order, kstart, F, dmax, track",
+         "u, P, S, gap, order, kstart[{k}], kstart[{k1}], F, dmax, track", False))
     for fn, args, call, stateful_only in by_index:
         out.append(_fill(_BY_INDEX_HEAD, fn=fn, args=args))
         for i, kd in enumerate(ks):
@@ -261,6 +308,55 @@ def fingerprint() -> str:
 
 _BUILT: list[SimpleNamespace] = []
 
+#: The numba options of a function that an inlined copy may take over: a copy is
+#: compiled with the options of the function it is inlined into (the kernel's loops:
+#: numba's defaults), so a function with other options (fastmath, error_model, as
+#: :mod:`granular.laws.fastpow` has) stays a call and keeps its own.
+_DEFAULT_OPTIONS = {"nopython": True, "boundscheck": None}
+
+
+def _inlined(fn: Any, memo: dict[int, Any]) -> Any:
+    """A copy of the numba function ``fn`` inlined where it is called (numba IR
+    inlining), whose numba callees, named as globals or held in its closure, are such
+    copies in turn, down the whole call tree.
+
+    Why: a call from one compiled numba function to another passes every array with a
+    reference count, an atomic increment and decrement of its meminfo per array and
+    call (``lock``-prefixed instructions, which also stop the pipeline). A kind's
+    ``force`` calls its helpers (the lantern's ``lantern_force`` calls ``lantern_map``),
+    each a call that counts ``P``; in the link loops that was most of a lantern link's
+    time (measured: force and commit of a lantern link 107 ns with the helpers called,
+    30 ns inlined in a loop without reference counts, same numbers; benchmarks/
+    kernel_speed.md). Functions whose options differ from numba's defaults, and
+    everything that is not a numba function, are kept as they are (see
+    :data:`_DEFAULT_OPTIONS`); ``memo`` maps ``id(original)`` to its copy.
+    """
+    key = id(fn)
+    if key in memo:
+        return memo[key]
+    opts = {k: v for k, v in fn.targetoptions.items() if k != "inline"}
+    if opts != _DEFAULT_OPTIONS:
+        memo[key] = fn
+        return fn
+    py = fn.py_func
+    glb = dict(py.__globals__)
+    for name in py.__code__.co_names:
+        obj = py.__globals__.get(name)
+        if hasattr(obj, "py_func") and hasattr(obj, "targetoptions"):
+            glb[name] = _inlined(obj, memo)
+    cells = None
+    if py.__closure__ is not None:
+        cells = tuple(
+            types.CellType(_inlined(c.cell_contents, memo)
+                           if hasattr(c.cell_contents, "py_func") else c.cell_contents)
+            for c in py.__closure__)
+    copy = types.FunctionType(py.__code__, glb, py.__name__, py.__defaults__, cells)
+    copy.__qualname__ = py.__qualname__
+    copy.__module__ = py.__module__
+    out = nb.njit(inline="always")(copy)
+    memo[key] = out
+    return out
+
 
 def dispatch() -> SimpleNamespace:
     """The numba dispatch functions and link loops over all registered kinds (built once;
@@ -272,23 +368,30 @@ def dispatch() -> SimpleNamespace:
     registry.freeze()
     ks = registry.kinds()
     src = source(ks)
-    ns: dict[str, Any] = {}
+    ns: dict[str, Any] = {"nonneg": nonneg}
+    memo: dict[int, Any] = {}
     for i, k in enumerate(ks):
         for fn in FUNCTIONS:
             ns[f"k{i}_{fn}"] = getattr(k, fn)
-        # numba-inlined copies for the by-kind loops (one kind per loop: inlining there
-        # is what makes them as fast as a hand-written loop)
-        for fn in ("force", "energy"):
-            ns[f"k{i}_{fn}_inl"] = nb.njit(inline="always")(getattr(k, fn).py_func)
+        # inlined copies, with their whole call trees, for the by-kind loops (one kind
+        # per loop: inlining there is what makes them as fast as a hand-written loop)
+        for fn in ("force", "energy", "update"):
+            ns[f"k{i}_{fn}_inl"] = _inlined(getattr(k, fn), memo)
         simd = k.force_simd if k.force_simd is not None else k.force
-        ns[f"k{i}_force_simd_inl"] = nb.njit(inline="always")(simd.py_func)
+        ns[f"k{i}_force_simd_inl"] = _inlined(simd, memo)
     exec(compile(src, "<granular.numerics.links>", "exec"), ns)  # noqa: S102
     # the per-kind loops are numba functions before the dispatches that call them are
-    # compiled (numba resolves a function's globals when it compiles it)
+    # compiled (numba resolves a function's globals when it compiles it). The loops and
+    # their dispatches allocate nothing, so they are compiled without numba's reference
+    # counting (_nrt=False): with it, every call counted each of its ten-odd array
+    # arguments and every slice in and out (two atomic instructions each), per segment
+    # and per kind, every step (benchmarks/kernel_speed.md).
     for key in [k for k in ns if "__k" in k and callable(ns[k])]:
-        ns[key] = nb.njit(ns[key])
+        ns[key] = nb.njit(_nrt=False)(ns[key])
     out = SimpleNamespace(source=src, codes={k.name: i for i, k in enumerate(ks)})
-    for fn in [*FUNCTIONS, "bonded", "n_state", *LOOPS]:
+    for fn in [*FUNCTIONS, "bonded", "n_state"]:
         setattr(out, fn, nb.njit(ns[fn]))
+    for fn in LOOPS:
+        setattr(out, fn, nb.njit(_nrt=False)(ns[fn]))
     _BUILT.append(out)
     return out
