@@ -40,6 +40,7 @@ import numpy as np
 
 from granular.core.system import Links
 from granular.numerics import links as _links
+from granular.numerics.links import nonneg
 
 __all__ = ["Bodies", "Links", "Flags", "Rec", "Peaks", "Work", "law", "link_forces",
            "chain_forces", "link_layout", "start", "advance", "finish",
@@ -59,6 +60,7 @@ _d_force = law.approach_for_force
 _each_force_scatter = law.each_force_scatter
 _each_force_chain = law.each_force_chain
 _each_force_scatter_idx = law.each_force_scatter_idx
+_each_force_chain_idx = law.each_force_chain_idx
 _each_energy = law.each_energy
 _each_energy_sum = law.each_energy_sum
 _each_commit = law.each_commit
@@ -159,8 +161,8 @@ def _dashpot(u, v, left, right, bond, gap_eff, dash, fd):
     for i in range(fd.size):
         fd[i] = 0.0
     for l in range(left.size):
-        i = left[l]
-        j = right[l]
+        i = nonneg(left[l])
+        j = nonneg(right[l])
         if bond[l] or u[i] - u[j] - gap_eff[l] > 0.0:
             c = dash[l] * (v[i] - v[j])
             fd[i] -= c
@@ -434,6 +436,69 @@ def _dash_chain(v, ce, fd):
 
 
 @nb.njit(cache=True, inline="always")
+def _any_link_turn(v, lleft, lright, R1):
+    """True when the closing rate of a tracked link turns from > 0 (``R1``, the last
+    step's) to <= 0 at velocities v (a force maximum lies in the step)."""
+    hit = False
+    for k in range(R1.size):
+        hit |= (R1[k] > 0.0) & (v[nonneg(lleft[k])] - v[nonneg(lright[k])] <= 0.0)
+    return hit
+
+
+@nb.njit(cache=True, inline="always")
+def _any_body_turn(f, fd, use_dash, inv_mass, A1):
+    """True when the acceleration ``(f + fd) / m`` of a tracked body turns from > 0
+    (``A1``, the last step's) to <= 0 (a velocity maximum lies in the step); f, fd,
+    inv_mass are the tracked bodies' (slices of the step loop's arrays: a slice read at
+    ``[k]`` is unit stride that LLVM sees, where ``f[b0 + k]`` with a run-time b0 needs
+    numba's check for a negative index, which kept the loop scalar)."""
+    hit = False
+    if use_dash:
+        for k in range(A1.size):
+            hit |= (A1[k] > 0.0) & ((f[k] + fd[k]) * inv_mass[k] <= 0.0)
+    else:
+        for k in range(A1.size):
+            hit |= (A1[k] > 0.0) & ((f[k] + 0.0) * inv_mass[k] <= 0.0)
+    return hit
+
+
+@nb.njit(cache=True, inline="always")
+def _any_body_turn_at(f, fd, use_dash, inv_mass, bodies, A1):
+    """:func:`_any_body_turn` for tracked bodies at the indices ``bodies``."""
+    hit = False
+    for k in range(A1.size):
+        b = bodies[k]
+        an = (f[b] + (fd[b] if use_dash else 0.0)) * inv_mass[b]
+        hit |= (A1[k] > 0.0) & (an <= 0.0)
+    return hit
+
+
+@nb.njit(cache=True, inline="always")
+def _keep_body_rates(v, f, fd, use_dash, inv_mass, V1, A1):
+    """Velocity and acceleration of the tracked bodies (slices, as for
+    :func:`_any_body_turn`) into V1, A1, as the step loop's maxima pass stores them: the
+    acceleration ``(f + fd) / m``, ``(f + 0.0) / m`` without a dashpot, the same
+    operations and so the same numbers."""
+    if use_dash:
+        for k in range(A1.size):
+            V1[k] = v[k]
+            A1[k] = (f[k] + fd[k]) * inv_mass[k]
+    else:
+        for k in range(A1.size):
+            V1[k] = v[k]
+            A1[k] = (f[k] + 0.0) * inv_mass[k]
+
+
+@nb.njit(cache=True, inline="always")
+def _keep_body_rates_at(v, f, fd, use_dash, inv_mass, bodies, V1, A1):
+    """:func:`_keep_body_rates` for tracked bodies at the indices ``bodies``."""
+    for k in range(A1.size):
+        b = bodies[k]
+        V1[k] = v[b]
+        A1[k] = (f[b] + (fd[b] if use_dash else 0.0)) * inv_mass[b]
+
+
+@nb.njit(cache=True, inline="always")
 def _sample_energy(c, t, u, v, B, Lk, use_ext, Rc, W):
     """Energy sample c: (t, KE, PE, W_diss, W_in) per member into Rc.out_E[c, m, :];
     returns False when the state is no longer finite. (For the step loop, which has
@@ -674,6 +739,16 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     damp, fric_h = _kick_factors(B, subs, dt, kin_idx)
     eK0 = K0 if layout == CHAIN_HERTZ else K0[:0]
     chain = layout == CHAIN_HERTZ or (layout == CHAIN and not by_kind)
+    # a plain chain whose kinds interleave (layered particles): the link forces kind by
+    # kind, then the body forces gathered, f_i = F_(i-1) - F_i, instead of scattered.
+    # The sums are the scatter's: from f_i = 0 it adds +F_(i-1) and -F_i in the order
+    # of the kinds' codes, (0 + a) - b or (0 - b) + a, both exactly a - b (IEEE
+    # addition commutes and 0 + x is x; only the sign of a zero force can differ, and
+    # every use adds it to a velocity, a displacement or +0.0, where -0.0 and +0.0
+    # give the same). With an external force the scatter's sums start from f_ext and
+    # round differently: those chains keep the scatter. (Measured on Chapter 2's
+    # layered chains: benchmarks/kernel_speed.md.)
+    chain_idx = layout == CHAIN and by_kind and not use_ext
     # a plain chain's dashpot: the coefficients of the closed links once per drift (the
     # approach does not change until the next one), then two SIMD passes per substep at
     # the predicted closing velocities and one at the closing velocities
@@ -681,6 +756,20 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     # the next steps that record and that sample the energy (the multiples of every and
     # chk_every: counters, as an integer division per step, two of them, measured 25 ns
     # a step, a third of a 20-sphere chain's step)
+    # the tracked bodies as one run of consecutive bodies (bodies=None records all of
+    # them): their rates are then read through slices, at unit stride, which LLVM
+    # vectorizes (the slices are taken once: the arrays stay the same for the call)
+    nbk = pk_bodies.size
+    b_first = pk_bodies[0] if nbk > 0 else 0
+    b_run = nbk > 0 and b_first >= 0 and b_first + nbk <= nbod
+    for k in range(nbk):
+        if pk_bodies[k] != b_first + k:
+            b_run = False
+    b_end = b_first + nbk if b_run else b_first
+    v_run = v[b_first:b_end]
+    f_run = f[b_first:b_end]
+    fd_run = fd[b_first:b_end]
+    im_run = inv_mass[b_first:b_end]
     next_rec = (step0 // every + 1) * every
     next_chk = (step0 // chk_every + 1) * chk_every
     for step in range(step0 + 1, step1 + 1):
@@ -729,6 +818,12 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
             elif layout == CHAIN and not by_kind:
                 # plain chain of other or mixed kinds: by-kind loops (gathered below)
                 _each_force_chain(u, P, S, gap_l, seg, seg_kind, F, dmax, last)
+            elif chain_idx:
+                # plain chain whose kinds interleave: link forces kind by kind, gathered
+                _each_force_chain_idx(u, P, S, gap_l, order, kstart, F, dmax, last)
+                _gather(F, f)
+                if use_dash:
+                    _dashpot(u, v, left, right, bond, gap_eff, dash, fd)
             else:
                 # any topology (and plain chains whose kinds interleave): by-kind loops
                 # that scatter onto the bodies
@@ -808,31 +903,52 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
 
         t = step * dt
         # --- maxima between steps (force is non-decreasing in the approach at the
-        # state the step was taken with, committed below)
-        for k in range(pk_links.size):
-            # tracked links' bodies and gaps are copied into Pk (no kind lookup here)
-            dn = u[lleft[k]] - u[lright[k]] - lgap[k]
-            rn = v[lleft[k]] - v[lright[k]]
-            if R1[k] > 0.0 and rn <= 0.0:
-                l = pk_links[k]
-                dm, sx = _hermite_max(D1[k], R1[k], dn, rn, dt)
-                Fm = _force(kind[l], P, S, l, dm)
-                if Fm > peakF[k]:
-                    peakF[k] = Fm
-                    peakF_t[k] = t - dt + sx * dt
-            D1[k] = dn
-            R1[k] = rn
-        for k in range(pk_bodies.size):
-            b = pk_bodies[k]
-            vn = v[b]
-            an = (f[b] + (fd[b] if use_dash else 0.0)) * inv_mass[b]
-            if A1[k] > 0.0 and an <= 0.0:
-                vm, sx = _hermite_max(V1[k], A1[k], vn, an, dt)
-                if vm > peakV[k]:
-                    peakV[k] = vm
-                    peakV_t[k] = t - dt + sx * dt
-            V1[k] = vn
-            A1[k] = an
+        # state the step was taken with, committed below). A maximum is a rate turning
+        # from > 0 to <= 0, which most steps have nowhere: a branch-free pass finds
+        # whether this one has any, and only then runs the loop with the branch and
+        # the interpolation; else one pass stores the rates. The stored numbers are the
+        # loop's. (The branch per body kept this loop scalar: with all 202 bodies of a
+        # layered chain tracked it took about 1 us a step; benchmarks/kernel_speed.md.)
+        if _any_link_turn(v, lleft, lright, R1):
+            for k in range(pk_links.size):
+                # tracked links' bodies and gaps are copied into Pk (no kind lookup)
+                dn = u[lleft[k]] - u[lright[k]] - lgap[k]
+                rn = v[lleft[k]] - v[lright[k]]
+                if R1[k] > 0.0 and rn <= 0.0:
+                    l = pk_links[k]
+                    dm, sx = _hermite_max(D1[k], R1[k], dn, rn, dt)
+                    Fm = _force(kind[l], P, S, l, dm)
+                    if Fm > peakF[k]:
+                        peakF[k] = Fm
+                        peakF_t[k] = t - dt + sx * dt
+                D1[k] = dn
+                R1[k] = rn
+        else:
+            for k in range(pk_links.size):
+                a = nonneg(lleft[k])
+                b = nonneg(lright[k])
+                D1[k] = u[a] - u[b] - lgap[k]
+                R1[k] = v[a] - v[b]
+        if b_run:
+            turn = _any_body_turn(f_run, fd_run, use_dash, im_run, A1)
+        else:
+            turn = _any_body_turn_at(f, fd, use_dash, inv_mass, pk_bodies, A1)
+        if turn:
+            for k in range(pk_bodies.size):
+                b = pk_bodies[k]
+                vn = v[b]
+                an = (f[b] + (fd[b] if use_dash else 0.0)) * inv_mass[b]
+                if A1[k] > 0.0 and an <= 0.0:
+                    vm, sx = _hermite_max(V1[k], A1[k], vn, an, dt)
+                    if vm > peakV[k]:
+                        peakV[k] = vm
+                        peakV_t[k] = t - dt + sx * dt
+                V1[k] = vn
+                A1[k] = an
+        elif b_run:
+            _keep_body_rates(v_run, f_run, fd_run, use_dash, im_run, V1, A1)
+        else:
+            _keep_body_rates_at(v, f, fd, use_dash, inv_mass, pk_bodies, V1, A1)
         # --- commit the state of state-carrying links (full steps only)
         if stateful:
             _each_commit(u, left, right, P, S, gap_eff, order, kstart, acc, ml)
