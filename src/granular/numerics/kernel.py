@@ -98,8 +98,8 @@ def link_layout(left: np.ndarray, right: np.ndarray, kind: np.ndarray, n_bodies:
         return GENERAL
     if np.all(kind == _HERTZ):
         return CHAIN_HERTZ
-    # the called gather routine pays off only for long chains (measured: 1.9e8 against
-    # 3.4e8 particle-steps/s at L = 31, 4.1e8 against 3.7e8 at L = 71)
+    # the called gather routine pays off only for long chains (its call costs more than
+    # it saves below CHAIN_MIN_LINKS links; benchmarks/bench_kernel.py)
     return CHAIN if L >= CHAIN_MIN_LINKS else GENERAL
 
 
@@ -681,8 +681,7 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     impulse = Pk.impulse
     # every field of the named tuples is read here, once: in numba each read of a
     # tuple's array field takes a reference (an atomic increment and decrement), which
-    # in the step loop (measured: tracking the maxima of 2 contacts cost 230 ns a step
-    # through the tuples' fields, under 10 ns with them read here)
+    # in the step loop would cost more than the maxima it tracks
     use_ext = Fl.use_ext
     use_fric = Fl.use_fric
     use_onsite = Fl.use_onsite
@@ -754,8 +753,8 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
     # the predicted closing velocities and one at the closing velocities
     ce = np.zeros(nl if (use_dash and chain) else 0)
     # the next steps that record and that sample the energy (the multiples of every and
-    # chk_every: counters, as an integer division per step, two of them, measured 25 ns
-    # a step, a third of a 20-sphere chain's step)
+    # chk_every: counters, as two integer divisions per step would cost a sizeable part
+    # of a short chain's step)
     # the tracked bodies as one run of consecutive bodies (bodies=None records all of
     # them): their rates are then read through slices, at unit stride, which LLVM
     # vectorizes (the slices are taken once: the arrays stay the same for the call)
@@ -797,7 +796,7 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
             if layout == CHAIN_HERTZ:
                 # The hottest case, written out here rather than called: on local
                 # arrays LLVM proves the loop free of aliasing and vectorizes it
-                # (measured: 5.7e8 against 1.4e8 particle-steps/s at N = 20). Same law
+                # (several times the called loop's speed: benchmarks/bench_kernel.py). Same law
                 # as the registry's hertz kind, checked by tests/unit/test_kernel.py.
                 if ce.size > 0:
                     # the dashpot's closed links from the same approach (all contacts:
@@ -886,7 +885,7 @@ def advance(u, v, B, Lk, Fl, dt, subs, kin_idx, step0, step1, Rc, Pk, W):
                         for i in range(nbod):
                             vstar[i] = v[i] + hh * (f[i] + fd[i]) * inv_mass[i]
                         _dashpot(u, vstar, left, right, bond, gap_eff, dash, fd)
-                # (forming fd in this kick's pass from vstar measured slower: with
+                # (forming fd in this kick's pass from vstar is slower: with
                 # neighbours read, LLVM needs more alias checks than it makes and
                 # leaves the loop scalar)
                 _kick(v, f, fd, use_dash, inv_mass, mass, damp[sub], fric_h[sub], use_fric,

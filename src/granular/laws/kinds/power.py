@@ -35,7 +35,7 @@ LINEAR_STRAIN = 0.1
 @nb.njit
 def _power_force(P, S, l, d):  # noqa: ARG001
     if d > 0.0:
-        # exp(n log d) costs ~7 ns against ~8 ns for libm pow (numba 0.68, measured)
+        # exp(n log d): a little cheaper than libm's pow in numba, and d > 0 here
         return P[l, 0] * math.exp(P[l, 1] * math.log(d))
     return 0.0
 

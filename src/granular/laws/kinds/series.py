@@ -52,6 +52,7 @@ import numpy as np
 from granular.base.checks import in_range, mapping, number, positive, required
 from granular.base.errors import SceneError
 from granular.laws.base import Law, LawKind
+from granular.laws.kinds.power import LINEAR_STRAIN
 
 __all__ = ["KIND", "MAX_PARTS", "MAX_TABLE", "series", "compliance_table"]
 
@@ -435,5 +436,8 @@ KIND = LawKind(
     force=_series_force, energy=_series_energy, stiffness=_series_stiffness,
     approach_for_energy=_series_d_energy, approach_for_force=_series_d_force,
     softening=_series_softening, valid_approach=_series_valid, parse=parse, width=_width,
+    valid_strain=LINEAR_STRAIN,
+    validity="its table's calibrated range (valid_approach), and small-strain elasticity "
+             "of its parts: holds to an approach of 10 % of the centre distance",
     description="parts in series at a common force: power-law compliances plus a "
                 "calibrated table, energy exact (calibrated range recorded)")
