@@ -141,20 +141,31 @@ def mount_tmpfs():
 def test_an_unwritable_results_folder_fails_clearly_and_the_next_run_recovers(
         ci_run, tmp_path, mount_tmpfs, fault, words):
     work = clone_run(ci_run, tmp_path / "run")
-    figures = work / "results" / "figures" / "ch1"
+    # the figures folder: read-only, or a 64 kB disk (a figure is larger). Mounted one
+    # level above Chapter 1's folder, so that Snakemake can remove the folder of a
+    # failed job's outputs (a mount point itself cannot be removed: EBUSY)
+    figures = work / "results" / "figures"
     shutil.rmtree(figures)
-    # the figures folder of Chapter 1: read-only, or a 64 kB disk (a figure is larger)
     mount_tmpfs(figures, "64k", read_only=fault == "read_only")
+    datasets = {p.name: p.read_bytes() for p in (work / "results" / "ch1").glob("*.nc")}
     r = smk(work, "ch1", "--cores", "2", check=False)
     out = r.stdout + r.stderr
     assert r.returncode != 0
     line = next((ln for ln in out.splitlines() if words in ln), None)
-    assert line is not None and line.startswith("granular: "), out[-3000:]
-    assert "results/figures/ch1/" in line and "Traceback" not in out, out[-3000:]
-    # no output of the failed job is left marked complete
+    assert line is not None and "results/figures/ch1" in line, out[-3000:]
+    if fault == "full":
+        # the render job meets the full disk: one line of ours, no traceback
+        assert line.startswith("granular: ") and "Traceback" not in out, out[-3000:]
+    # (read-only: Snakemake meets it first, while it prepares the job, and prints its
+    # own traceback; no job of ours has started)
+    # nothing already built is lost, and no output of the failed job is left marked
+    # complete
+    assert {p.name: p.read_bytes()
+            for p in (work / "results" / "ch1").glob("*.nc")} == datasets
     r = smk(work, "ch1", "-n", "--cores", "2")
     assert "ch1_render" in r.stdout + r.stderr
     subprocess.run(["umount", "-l", str(figures)], check=True)
     smk(work, "ch1", "--cores", "2")
+    figures = figures / "ch1"
     for name in ("fig1b", "fig4a", "speed_width"):
         assert (figures / f"{name}.png").stat().st_size > 10_000, name

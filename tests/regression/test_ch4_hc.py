@@ -154,5 +154,15 @@ def test_trends_are_checked_by_code(cal_path, vel):
                       "optimum farther with M/m",
                       "impulse shorter than 0.2 ms for M/m < 1, longer for M/m > 1"}
     assert t["mitigation stronger at higher R/t"][0]  # mu(16) R/t 16 > R/t 20
-    assert np.isfinite(ln.attrs["fit_peak"]) and 3 < ln.attrs["fit_peak"] < 12
     assert ln.attrs["fit_z"] < 0
+    # Eq. 51's optimum exists only where mu* = (1 - mu)/N* has an interior maximum: the
+    # sphere's softer, longer pulse can leave it falling from the first particle on
+    # (then NaN), the tube impactor peaks inside the 25-particle chain
+    ms = ln.mu_star.values
+    interior = 0 < int(np.argmax(ms)) < ms.size - 1
+    assert np.isfinite(ln.attrs["fit_peak"]) == interior
+    if interior:
+        assert 3 < ln.attrs["fit_peak"] < 12
+    tube = H.length({"chain": TUBE, **CFG["length"], "count_long": 25,
+                     "velocities": [0.1], "mass_ratios": []}, inputs=[cal_path])
+    assert np.isfinite(tube.attrs["fit_peak"]) and 3 < tube.attrs["fit_peak"] < 12
