@@ -6,11 +6,18 @@
 # layered, batch) are described in granular/studies/numerics.py. Adding a scene is one
 # entry here.
 numerics:
-  repeat: 3                  # timings per point, best kept
+  repeat: 3                  # timings of a short point at most, best kept
+  long_call: 0.1             # s: a point whose call takes longer is timed once
+  # s of CPU one scipy point may take: a point predicted beyond it from its method's
+  # previous, looser point is not run, one that reaches it is stopped; both are kept as
+  # "beyond budget" points (a scene may give its own `budget`)
+  budget: 2.0
   # scenes with state-carrying links (the kirigami cells' plastic hinges), which scipy
   # cannot integrate: velocity Verlet at verlet_safety, checked at verlet_check_safety
+  # (about 21 and 11 times below the kirigami chain's default step; their difference
+  # must stay within max_check)
   reference: {rtol: 1.0e-13, check_rtol: 1.0e-12, max_check: 1.0e-8,
-              verlet_safety: 19200, verlet_check_safety: 9600}
+              verlet_safety: 12800, verlet_check_safety: 6400}
   # sweeps shared by the scenes (an entry may give its own `methods`)
   methods:
     verlet: {safety: [25, 50, 100, 200, 400, 800, 1600, 3200]}
@@ -92,6 +99,11 @@ numerics:
       chapter: "4.2"
       model: "kirigami lantern chain, 11 cells, 1.6 J (densification, plastic hinges)"
       observables: {contacts: [0, 1, 2, 6], ratio: [1, 6]}
+      # Verlet only, to safety 1600: a 3200 point would be read by no table (below the
+      # orders fit's window, finer than every cheapest point) and lie within a few times
+      # the reference's resolution
+      methods:
+        verlet: {safety: [25, 50, 100, 200, 400, 800, 1600]}
       kirigami:
         energy: 1.6
         duration: 11.0e-3
@@ -122,12 +134,16 @@ numerics:
       chapter: "5"
       model: "batch of 4 Chapter 5 chains, m ratio 1, 4 x E ratio 10, 90"
       observables: {contacts: [1, 21], ratio: [1, 21]}
-      # the joined system (124 bodies) is costly for the implicit and tight scipy runs
+      # the joined system (124 bodies) is costly for the implicit and tight scipy runs:
+      # a budget of its own, above the CPU of its best scipy points (DOP853 at 1e-7,
+      # LSODA at 1e-8); DOP853 below 1e-8 (except 1e-10) is not swept: joined, its error
+      # stalls there (the RMS norm over the batch) and no table reads those points
+      budget: 4.0
       methods:
         verlet: {safety: [25, 50, 100, 200, 400, 800, 1600, 3200]}
         yoshida4: {safety: [3, 5, 10, 20, 40, 80, 160]}
         scipy:
-          DOP853: {rtol: [1.0e-4, 1.0e-6, 1.0e-7, 1.0e-8, 1.0e-9, 1.0e-10, 1.0e-11, 1.0e-12]}
+          DOP853: {rtol: [1.0e-4, 1.0e-6, 1.0e-7, 1.0e-8, 1.0e-10]}
           LSODA: {rtol: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10]}
           Radau: {rtol: [1.0e-4, 1.0e-6]}
       ch5_map:
@@ -148,3 +164,16 @@ numerics:
                   contact: {k: 2.0e32, n: 6}}
         end: {type: free}
         duration: 1.2e-3
+  # Issue 24: the default's speed-up over scipy and LAMMPS at equal error against chain
+  # length, on the Hertz scene above scaled to N particles (duration and observed
+  # contacts scaled with N). The pipeline runs these lengths (the cost grows about as
+  # N^2); benchmarks/bench_ratio_vs_n.py runs 20, 200, 2000.
+  # Half-decade tolerances, so that the best scipy point is not far more accurate than
+  # the default it is compared with.
+  ratio_vs_n:
+    scene: ch3_hertz
+    counts: [20, 40, 80]
+    scipy:
+      DOP853: {rtol: [1.0e-5, 3.0e-6, 1.0e-6, 3.0e-7, 1.0e-7, 3.0e-8, 1.0e-8]}
+      LSODA: {rtol: [1.0e-5, 3.0e-6, 1.0e-6, 3.0e-7, 1.0e-7, 3.0e-8, 1.0e-8]}
+    budget: 5.0

@@ -11,7 +11,7 @@ from granular.base.materials import load_materials
 from granular.core.settings import Numerics, Record
 from granular.figures import numerics as fig
 from granular.numerics.integrate import run
-from granular.numerics.lammps_chain import hermite_peaks
+from granular.numerics.lammps_chain import hermite_peaks, unavailable
 from granular.scene.chains import sphere_chain
 from granular.studies import numerics as wp
 from tests.conftest import REPO
@@ -20,6 +20,7 @@ CONFIG = yaml.safe_load((REPO / "config" / "numerics.yaml").read_text())["numeri
 CHAPTERS_CFG = {t: yaml.safe_load((REPO / "config" / f"{t}.yaml").read_text())[t]
                 for t in ("ch4_hc", "ch4_kirigami", "ch5")}
 CH5_CHAIN = CHAPTERS_CFG["ch5"]["chain"]
+LAMMPS_REASON = unavailable()
 
 
 @pytest.fixture(scope="module")
@@ -263,3 +264,158 @@ def test_ch5_map_form_builds_the_chapters_members_and_refuses_tubes():
         np.testing.assert_array_equal(pt[m], r.peak_force_time)
     joined = wp.run_scipy(case, "DOP853", 1e-8)[0]
     assert pk.shape == joined.shape == (2, 2)
+
+
+def test_the_check_and_the_default_are_sweep_points_run_once():
+    """The reference check (DOP853 at check_rtol) is the DOP853 sweep point at that
+    tolerance, and the default is the Verlet point at its safety: one run each, the
+    same numbers in both places."""
+    cfg = {"name": "hertz", "entry": _hertz_entry(),
+           "methods": {"verlet": {"safety": [100, 400]},
+                       "scipy": {"DOP853": {"rtol": [1e-8, 1e-12]}}},
+           "reference": {"rtol": 1e-13, "check_rtol": 1e-12, "max_check": 1e-8},
+           "repeat": 1}
+    ds = wp.work_precision(cfg)
+    assert ds.attrs["shared_runs"] == ("reference check = DOP853 point at rtol 1e-12; "
+                                       "default = verlet point at safety 400")
+    # 4 points, the reference; the check and the default shared
+    assert ds.attrs["n_runs"] == 5
+    k = int(np.flatnonzero((ds.method.values == "DOP853") & (ds.setting.values == 1e-12))[0])
+    np.testing.assert_array_equal(ds.error.values[k], ds.reference_check.values)
+    v = int(np.flatnonzero((ds.method.values == "verlet") & (ds.setting.values == 400))[0])
+    np.testing.assert_array_equal(ds.value.values[v], ds.default_value.values)
+    assert float(ds.default_cpu_time) == float(ds.cpu_time.values[v])
+    assert float(ds.default_dt) == float(ds.dt.values[v])
+
+
+def test_the_sweep_runs_the_scenes_own_settings():
+    """Sweep points differ from the default only in step and order: the same energy
+    samples, no refinement (so the default sits on its curve)."""
+    case = wp.case_of("t", _hertz_entry())
+    num = wp.sweep_numerics(case, 4, 20)
+    assert (num.order, num.safety, num.refinements, num.dt) == (4, 20.0, 0, None)
+    assert num.energy_samples == case.numerics.energy_samples == 2000
+    assert num.energy_tolerance == case.numerics.energy_tolerance
+
+
+def test_predicted_cpu_grows_at_least_with_the_methods_order():
+    # one point: DOP853's nominal order 8, a decade costs 10**(1/8)
+    assert wp.predicted_cpu("DOP853", [(1e-6, 1.0)], 1e-7) == pytest.approx(10 ** 0.125)
+    # two points: their slope (here 1/2 per decade), within [1/order, 1]
+    assert wp.predicted_cpu("DOP853", [(1e-6, 1.0), (1e-8, 10.0)], 1e-10) == pytest.approx(
+        100.0)
+    assert wp.predicted_cpu("Radau", [(1e-4, 1.0), (1e-6, 0.5)], 1e-8) == pytest.approx(
+        0.5 * 100 ** 0.2)
+    assert wp.predicted_cpu("LSODA", [], 1e-6) == 0.0
+
+
+def test_a_call_beyond_its_cpu_cap_is_stopped():
+    def busy() -> int:
+        n = 0
+        while True:  # only the cap ends it
+            n += 1
+
+    with pytest.raises(wp.OverBudget):
+        wp._cpu(busy, 1, cap=0.05)
+    import signal
+
+    # the timer and the handler are restored
+    assert signal.getitimer(signal.ITIMER_PROF) == (0.0, 0.0)
+    assert signal.getsignal(signal.SIGPROF) in (signal.SIG_DFL, None)
+    out, best, calls = wp._cpu(lambda: 3, 3, long_call=1.0, cap=10.0)
+    assert out == 3 and calls == 3  # short calls: timed up to `repeat` times
+
+
+def test_scipy_points_beyond_the_budget_are_kept_without_numbers(monkeypatch, tmp_path):
+    """A point predicted beyond the budget is not run; one that reaches it is stopped;
+    the method's tighter points are not run; all are named and drawn as such. (Timing
+    made deterministic: Radau's runs never end on their own, and DOP853's tightest
+    point is predicted far beyond the budget.)"""
+    real = wp.run_scipy
+    calls = []
+
+    def counted(case, method, rtol, per_member=False):
+        calls.append((method, rtol))
+        if method == "Radau":
+            while True:  # only the budget's cap ends it
+                pass
+        return real(case, method, rtol, per_member=per_member)
+
+    real_guess = wp.predicted_cpu
+    monkeypatch.setattr(wp, "run_scipy", counted)
+    monkeypatch.setattr(wp, "predicted_cpu", lambda m, done, x: 1e9 if (
+        m == "DOP853" and x < 1e-9) else real_guess(m, done, x))
+    cfg = {"name": "hertz", "entry": _hertz_entry(),
+           "methods": {"verlet": {"safety": [400]},
+                       "scipy": {"DOP853": {"rtol": [1e-4, 1e-6, 1e-10]},
+                                 "Radau": {"rtol": [1e-4, 1e-6]}}},
+           "reference": {"rtol": 1e-13, "check_rtol": 1e-11, "max_check": 1e-8},
+           "repeat": 1, "budget": 0.5}
+    ds = wp.work_precision(cfg)
+    status = dict(zip(zip(ds.method.values, ds.setting.values, strict=True),
+                      ds.status.values, strict=True))
+    assert status == {("verlet", 400.0): "run", ("DOP853", 1e-4): "run",
+                      ("DOP853", 1e-6): "run", ("DOP853", 1e-10): "beyond budget",
+                      ("Radau", 1e-4): "beyond budget", ("Radau", 1e-6): "beyond budget"}
+    assert ("Radau", 1e-6) not in calls and ("DOP853", 1e-10) not in calls
+    assert ds.attrs["budget"] == 0.5
+    assert ds.attrs["budget_points"] == (
+        "DOP853 at rtol 1e-10: not run, beyond the budget of 0.5 s (predicted 1e+09 s "
+        "from rtol 1e-06); Radau at rtol 0.0001: stopped at the budget of 0.5 s; Radau at "
+        "rtol 1e-06: not run, beyond the budget of 0.5 s (a looser point was)")
+    over = ds.status.values == "beyond budget"
+    assert np.isnan(ds.max_error.values[over]).all() and np.isnan(ds.cpu_time.values[over]).all()
+    assert np.isfinite(ds.max_error.values[~over]).all()
+    assert [p.suffix for p in fig.figure(ds, tmp_path / "w")] == [".png", ".pdf"]
+    # a DOP853 point run reaches 1e-3; 1e-6 only the unrun rtol 1e-10 point could have
+    # (rtol 1e-6: 1.3e-6), and the table says why (never "none reached it")
+    rows = fig.cheapest_rows(ds)
+    assert rows[0]["best scipy"] in ("DOP853, rtol 0.0001", "DOP853, rtol 1e-06")
+    assert rows[1]["target"] == 1e-6
+    assert rows[1]["best scipy"] == "none within the budget"
+
+
+def test_scaled_entry_keeps_the_share_of_the_chain():
+    e = wp.scaled_entry(_hertz_entry(), 200)
+    assert e["scene"]["particles"][0]["count"] == 200
+    assert e["scene"]["duration"] == pytest.approx(9.0e-3)
+    assert e["observables"] == {"contacts": [50, 100, 150], "speed": [50, 150]}
+    same = wp.scaled_entry(_hertz_entry(), 20)
+    assert same["observables"] == _hertz_entry()["observables"]
+    with pytest.raises(SceneError, match="plain `scene` form"):
+        wp.scaled_entry({"batch": {}}, 20)
+
+
+def test_ratio_vs_n_on_two_short_chains():
+    cfg = {"entry": _hertz_entry(), "counts": [10, 20],
+           "scipy": {"DOP853": {"rtol": [1e-7, 1e-8, 1e-9]}},
+           "reference": {"rtol": 1e-13, "check_rtol": 1e-12, "max_check": 1e-8},
+           "repeat": 1, "lammps": False}
+    ds = wp.ratio_vs_n(cfg)
+    assert ds["count"].values.tolist() == [10, 20]
+    assert ds.n_bodies.values.tolist() == [12, 22]
+    # the default meets 1e-6 at both lengths (N = 20: 5.65e-7 as in the study's scene)
+    assert (ds.default_error.values <= 1e-6).all()
+    assert float(ds.default_error.values[1]) == pytest.approx(5.65e-7, rel=0.02)
+    assert ds.attrs["lammps"] == "not run: switched off"
+    assert np.isnan(ds.lammps_cpu_time.values).all()
+    # every point of every length; the best is at most the default's error
+    assert ds.point.size == 6 and ds.point_count.values.tolist() == [10] * 3 + [20] * 3
+    ok = np.isfinite(ds.best_scipy_error.values)
+    assert (ds.best_scipy_error.values[ok] <= ds.default_error.values[ok]).all()
+    assert ds.speedup_over_scipy.attrs["nondeterministic"] == "timing"
+
+
+@pytest.mark.skipif(LAMMPS_REASON is not None, reason=f"LAMMPS: {LAMMPS_REASON}")
+def test_ratio_vs_n_times_lammps_at_the_defaults_step():
+    cfg = {"entry": _hertz_entry(), "counts": [20], "scipy": {},
+           "reference": {"rtol": 1e-13, "check_rtol": 1e-12, "max_check": 1e-8},
+           "repeat": 1}
+    ds = wp.ratio_vs_n(cfg)
+    assert ds.attrs["lammps"] == "ran"
+    # the same scheme at the same step: the same error (measured 5.649e-7 against the
+    # default's 5.651e-7; read every 10 steps, LAMMPS's peaks are within 2.1e-8 of this
+    # solver's)
+    assert float(ds.lammps_error[0]) == pytest.approx(float(ds.default_error[0]), rel=0.01)
+    assert float(ds.lammps_difference[0]) < 5e-8
+    assert float(ds.lammps_cpu_time[0]) > 0

@@ -43,7 +43,40 @@ definitions:
     description: "the chain block of config/ch2.yaml (a, length, strong, weak, striker, ...)"
     required: [a, length, strong, weak, striker]
 properties:
-  repeat: {type: integer, minimum: 1, maximum: 50}
+  repeat:
+    type: integer
+    minimum: 1
+    maximum: 50
+    description: "timings of a point at most (best kept), while its calls are shorter than long_call"
+  long_call:
+    type: number
+    exclusiveMinimum: 0
+    description: "s: a point whose call takes longer is timed once"
+  budget:
+    type: number
+    exclusiveMinimum: 0
+    description: "s of CPU one scipy point may take (a scene may give its own)"
+  ratio_vs_n:
+    type: object
+    description: "the default's speed-up at equal error against chain length"
+    properties:
+      scene: {type: string, pattern: "^[a-z0-9_]+$", description: "a scene of the plain scene form"}
+      counts:
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 4, maximum: 100000}
+      scipy:
+        type: object
+        propertyNames: {enum: [DOP853, LSODA, Radau, RK45, BDF]}
+        additionalProperties:
+          type: object
+          properties:
+            rtol: {$ref: "#/definitions/tolerances"}
+          required: [rtol]
+          additionalProperties: false
+      budget: {type: number, exclusiveMinimum: 0}
+    required: [scene, counts, scipy]
+    additionalProperties: false
   reference:
     type: object
     properties:
@@ -68,6 +101,7 @@ properties:
         chapter: {type: string}
         model: {type: string}
         methods: {$ref: "#/definitions/methods"}
+        budget: {type: number, exclusiveMinimum: 0, description: "the scene's own budget (s)"}
         observables:
           type: object
           properties:
