@@ -26,3 +26,10 @@ numerics:
       observables: {contacts: [0, 1], ratio: [0, 1]}
       kirigami:
         duration: 2.5e-3
+  # the speed-up against chain length on three short chains, four DOP853 and two LSODA
+  # tolerances
+  ratio_vs_n:
+    counts: [10, 20, 40]
+    scipy:
+      DOP853: {rtol: [1.0e-6, 3.0e-7, 1.0e-7, 3.0e-8]}
+      LSODA: {rtol: [1.0e-6, 1.0e-7]}
