@@ -333,10 +333,11 @@ def test_scipy_points_beyond_the_budget_are_kept_without_numbers(monkeypatch, tm
     point is predicted far beyond the budget.)"""
     real = wp.run_scipy
     calls = []
+    full = wp.case_of("hertz", _hertz_entry()).duration
 
     def counted(case, method, rtol, per_member=False):
         calls.append((method, rtol))
-        if method == "Radau":
+        if method == "Radau" and case.duration == full:  # (not the short warm-up)
             while True:  # only the budget's cap ends it
                 pass
         return real(case, method, rtol, per_member=per_member)

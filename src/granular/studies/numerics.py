@@ -366,6 +366,31 @@ LONG_CALL = 0.1
 #: runs this fraction of the scene's duration
 WARM_FRACTION = 0.02
 
+
+def warm_kernel(case: Case, order: int, safety: float) -> None:
+    """Untimed short runs of the kernel at this order and ``safety`` (unchecked: a loose
+    sweep setting may miss the scene's bounds), so that every compiled function a timed
+    run calls is loaded: the energy sample taken after
+    the last step where the step count is not a multiple of the sampling interval
+    included (three energy samples: an odd step count has one; the second run's count
+    is one above the first's)."""
+    num = dataclasses.replace(sweep_numerics(case, order, safety), energy_samples=3)
+    short = dataclasses.replace(case, duration=case.duration * WARM_FRACTION)
+    n = run_fixed(short, num)[2][0].nsteps
+    if n % 2 == 0:
+        run_fixed(dataclasses.replace(short, duration=short.duration * (n + 1) / n), num)
+
+
+def warm_scipy(case: Case, method: str, rtol: float) -> None:
+    """An untimed short ``solve_ivp`` run of ``method``: the right-hand side's compiled
+    forms a method needs beyond the reference's (the implicit methods' finite-difference
+    Jacobian calls it on other array layouts) are compiled or loaded here, not inside a
+    timed, budgeted point (where the budget's stop would cut the compilation short,
+    and every later scene would compile again)."""
+    short = dataclasses.replace(case, duration=case.duration * WARM_FRACTION)
+    with contextlib.suppress(SolveIvpFailed):
+        run_scipy(short, method, rtol)
+
 #: nominal orders of scipy's methods: a point's predicted cost (the budget) grows at
 #: least as ``rtol**(-1/order)`` from the method's previous, looser point
 SCIPY_ORDERS = {"DOP853": 8, "LSODA": 12, "Radau": 5, "RK45": 5, "BDF": 5}
@@ -453,9 +478,10 @@ def _cpu_cap(seconds: float | None) -> Iterator[None]:
 
     def stop(signum: int, frame: types.FrameType | None) -> None:
         # a handler runs between two bytecodes of whatever Python code is current: not
-        # inside numba's own (its dispatcher unpickles constants in Python, and an
+        # inside numba's or llvmlite's own (its dispatcher unpickles constants in Python, and an
         # exception there turns into a SystemError); try again 2 ms of CPU later
-        if frame is not None and f"{os.sep}numba{os.sep}" in frame.f_code.co_filename:
+        if frame is not None and any(f"{os.sep}{d}{os.sep}" in frame.f_code.co_filename
+                                     for d in ("numba", "llvmlite")):
             signal.setitimer(signal.ITIMER_PROF, 2e-3)
             return
         raise OverBudget(seconds)
@@ -793,12 +819,13 @@ def _work_precision(cfg: dict, materials: dict[str, Material] | None = None,
             # speed drifts by tens of per cent over minutes)
             jobs.insert(len(jobs) - len(xs) + sum(x < dkey[1] for x in xs),
                         ("default", dkey[1]))
-    # warm up the kernel once, untimed, on a short run (numba's cache load: about 0.1 s
-    # of the first call); scipy's right-hand side is warm from the reference
+    # warm up every method once, untimed, on a short run (numba's cache load or
+    # compilation of the forms it calls)
     for meth, xs in sweeps:
         if meth in FIXED_STEP:
-            short = dataclasses.replace(case, duration=case.duration * WARM_FRACTION)
-            run_fixed(short, sweep_numerics(case, FIXED_STEP[meth], xs[0]))
+            warm_kernel(case, FIXED_STEP[meth], xs[0])
+        else:
+            warm_scipy(case, meth, xs[0])
     default: tuple | None = None  # ((peaks, times, results, dt), cpu, calls)
     default_shared = False  # the default's run is also its sweep point
     points: list[dict] = []
@@ -1090,8 +1117,7 @@ def _ratio_vs_n(cfg: dict, materials: dict[str, Material] | None = None) -> xr.D
                              f" differ by {check:.2e}, above max_check "
                              f"{ref_cfg['max_check']:g}: tighten reference.rtol")
         # the default, warmed up on a short run first (numba's cache load)
-        short = dataclasses.replace(case, duration=case.duration * WARM_FRACTION)
-        run_fixed(short, sweep_numerics(case, case.numerics.order, case.numerics.safety))
+        warm_kernel(case, case.numerics.order, case.numerics.safety)
         (pk, pt, res, dt), dcpu, _c = _cpu(lambda c=case: run_fixed(c, c.numerics,
                                                                       check=True),
                                            repeat, long_call)
@@ -1099,6 +1125,8 @@ def _ratio_vs_n(cfg: dict, materials: dict[str, Material] | None = None) -> xr.D
         results += res
         hashes.append(case.hash)
         sweep = ScipySweep(case, f"ratio_vs_n N = {n}", repeat, long_call, budget)
+        for m, xs in sweeps:
+            warm_scipy(case, m, xs[0])
         mine = [sweep.point(m, x) for m, xs in sweeps for x in xs]
         failed += [f"N = {n}: {t}" for t in sweep.failed]
         over += [f"N = {n}: {t}" for t in sweep.over]
