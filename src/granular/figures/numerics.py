@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib.ticker as mticker
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -58,6 +59,16 @@ def _budget(ds: xr.Dataset) -> float:
     return float(b) if not isinstance(b, str) else float("nan")
 
 
+def _log_x_ticks(ax) -> None:
+    """Labels on a log x axis without overlap: none on the minor ticks, and on a span
+    of under two decades major ticks at 1 and 3 times the powers of ten."""
+    lo, hi = ax.get_xlim()
+    ax.xaxis.set_minor_formatter(mticker.NullFormatter())
+    if lo > 0 and hi / lo < 100.0:
+        ax.xaxis.set_major_locator(mticker.LogLocator(base=10.0, subs=(1.0, 3.0)))
+        ax.xaxis.set_major_formatter(mticker.LogFormatterSciNotation(labelOnlyBase=False))
+
+
 def figure(ds: xr.Dataset, stem: str | Path) -> list[Path]:
     """Work-precision figure of one scene (see the module docstring).
 
@@ -72,6 +83,7 @@ def figure(ds: xr.Dataset, stem: str | Path) -> list[Path]:
     ylo = floor / 3.0
     yhi = max(1.0, float(np.nanmax(ds.max_error.values)) * 3.0) if np.any(
         np.isfinite(ds.max_error.values)) else 1.0
+    n_over = 0  # hollow markers drawn so far (each method's below the previous one's)
     for m in _methods(ds):
         sel = ds.method.values == m
         err = np.maximum(ds.max_error.values[sel], floor)
@@ -86,9 +98,10 @@ def figure(ds: xr.Dataset, stem: str | Path) -> list[Path]:
         (line,) = a.loglog(cpu[order], err[order], marker=mk, ls=ls, ms=4, label=lab)
         if over:
             # no error is known for them: hollow markers on the budget's line, near the
-            # top of the panel, one per point, tighter tolerances higher
-            a.loglog(np.full(over, budget), yhi / 2.0 / 4.0 ** np.arange(over), marker=mk,
-                     ls="none", ms=6, mfc="none", mec=line.get_color())
+            # top of the panel, one per point, each below the one drawn before
+            a.loglog(np.full(over, budget), yhi / 2.0 / 4.0 ** (n_over + np.arange(over)),
+                     marker=mk, ls="none", ms=6, mfc="none", mec=line.get_color())
+            n_over += over
         if m in FIXED:
             dt = ds.dt.values[sel]
             k = list(ds.fixed_method.values).index(m)
@@ -128,6 +141,7 @@ def figure(ds: xr.Dataset, stem: str | Path) -> list[Path]:
     b.set_title("fixed-step methods: error against step")
     for ax in (a, b):
         ax.set_ylim(ylo, yhi)
+        _log_x_ticks(ax)
     # legends below the panels: a work-precision cloud leaves no corner free
     a.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=7)
     b.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=7)
@@ -281,8 +295,11 @@ def ratio_vs_n(ds: xr.Dataset, stem: str | Path) -> list[Path]:
     b.axhline(100.0, color="0.5", lw=0.8, ls=":", label="issue 12's target (100x)")
     b.set_yscale("log")
     for i, (nn, best) in enumerate(zip(n, ds.best_scipy.values, strict=True)):
+        # right of the point, or left of it in the panel's right half
+        right = i >= len(n) / 2 and len(n) > 1
         b.annotate(str(best), (nn, float(ds.speedup_over_scipy.values[i])),
-                   textcoords="offset points", xytext=(4, -10), fontsize=6, color="C1")
+                   textcoords="offset points", xytext=(-6, -12) if right else (6, -12),
+                   ha="right" if right else "left", fontsize=6, color="C1")
     a.set_xlabel("particles N")
     a.set_ylabel("CPU time of the whole call (s)")
     b.set_xlabel("particles N")
@@ -293,6 +310,9 @@ def ratio_vs_n(ds: xr.Dataset, stem: str | Path) -> list[Path]:
                  f"(the work-precision study's Hertz scene scaled to N)")
     for ax in (a, b):
         ax.set_xlim(n.min() / 1.5, n.max() * 1.5)
+        ax.set_xticks(n)
+        ax.set_xticklabels([str(int(v)) for v in n])
+        ax.xaxis.set_minor_formatter(mticker.NullFormatter())
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, fontsize=7)
     panel_label(a, "(a)")
     panel_label(b, "(b)")
