@@ -24,6 +24,9 @@ numerics:
         map: {layers: 1, mass: [1, 4], modulus: [10]}
     ch4_kirigami:
       observables: {contacts: [0, 1], ratio: [0, 1]}
+      # the CI sweep (the full configuration's scene gives its own)
+      methods:
+        verlet: {safety: [100, 400, 1600]}
       kirigami:
         duration: 2.5e-3
   # the speed-up against chain length on three short chains, four DOP853 and two LSODA
