@@ -294,12 +294,6 @@ def ratio_vs_n(ds: xr.Dataset, stem: str | Path) -> list[Path]:
                va="center", transform=b.transAxes, fontsize=8, color="0.3", wrap=True)
     b.axhline(100.0, color="0.5", lw=0.8, ls=":", label="issue 12's target (100x)")
     b.set_yscale("log")
-    for i, (nn, best) in enumerate(zip(n, ds.best_scipy.values, strict=True)):
-        # right of the point, or left of it in the panel's right half
-        right = i >= len(n) / 2 and len(n) > 1
-        b.annotate(str(best), (nn, float(ds.speedup_over_scipy.values[i])),
-                   textcoords="offset points", xytext=(-6, -12) if right else (6, -12),
-                   ha="right" if right else "left", fontsize=6, color="C1")
     a.set_xlabel("particles N")
     a.set_ylabel("CPU time of the whole call (s)")
     b.set_xlabel("particles N")
@@ -308,12 +302,17 @@ def ratio_vs_n(ds: xr.Dataset, stem: str | Path) -> list[Path]:
     b.set_title("speed-up of the default")
     fig.suptitle(f"Speed-up against chain length, {ds.attrs['model'].split(',')[0]} "
                  f"(the work-precision study's Hertz scene scaled to N)")
-    for ax in (a, b):
+    # the best scipy point of each N, under panel (b)'s legend (as text beside the
+    # points it would cross the curves)
+    best = "\n".join(f"N = {int(nn)}: {bs}" for nn, bs in
+                      zip(n, ds.best_scipy.values.astype(str), strict=True))
+    for ax, title in ((a, None), (b, f"best scipy point:\n{best}")):
         ax.set_xlim(n.min() / 1.5, n.max() * 1.5)
         ax.set_xticks(n)
         ax.set_xticklabels([str(int(v)) for v in n])
         ax.xaxis.set_minor_formatter(mticker.NullFormatter())
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, fontsize=7)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, fontsize=7,
+                  title=title, title_fontsize=7)
     panel_label(a, "(a)")
     panel_label(b, "(b)")
     fig.tight_layout()
