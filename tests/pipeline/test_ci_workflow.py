@@ -26,7 +26,8 @@ from .conftest import REPO, clone_run, dry_jobs, smk
 NUMERICS_SCENES = list(yaml.safe_load((REPO / "config" / "numerics.yaml").read_text())
                        ["numerics"]["scenes"])
 STUDY_RULES = {"ch1_study": 3, "ch2_study": 9, "ch3_study": 3, "ch4_kirigami_study": 6,
-               "ch4_hc_study": 8, "numerics_study": len(NUMERICS_SCENES),
+               # numerics: one job per scene and the speed-up against chain length
+               "ch4_hc_study": 8, "numerics_study": len(NUMERICS_SCENES) + 1,
                # Chapter 5's CI maps: 13 in one job each, one in two chunks; 3 studies
                "ch5_study": 16, "ch5_chunk": 2}
 
