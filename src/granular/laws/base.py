@@ -201,6 +201,12 @@ class LawKind:
         runs after the kernel, and the kernel's generated code does not depend on it.
     validity : str
         One line: which limit ``valid_strain`` (or ``valid_approach``) is and why.
+    inline : bool
+        Whether the by-kind link loops inline the kind's functions with their call trees
+        (:func:`granular.numerics.links.dispatch`): cheaper per link, but every loop
+        then compiles its own copy; False for a kind whose functions are large (an
+        iteration), where a call costs little beside the work and the copies would
+        multiply the kernel's compile time.
     """
 
     name: str
@@ -222,6 +228,7 @@ class LawKind:
     width: Callable[[np.ndarray], int] | None = None
     valid_strain: float = math.inf
     validity: str = ""
+    inline: bool = True
 
     def __post_init__(self) -> None:
         if not self.valid_strain > 0.0:

@@ -375,10 +375,11 @@ def dispatch() -> SimpleNamespace:
             ns[f"k{i}_{fn}"] = getattr(k, fn)
         # inlined copies, with their whole call trees, for the by-kind loops (one kind
         # per loop: inlining there is what makes them as fast as a hand-written loop)
+        inl = (lambda f: _inlined(f, memo)) if k.inline else (lambda f: f)
         for fn in ("force", "energy", "update"):
-            ns[f"k{i}_{fn}_inl"] = _inlined(getattr(k, fn), memo)
+            ns[f"k{i}_{fn}_inl"] = inl(getattr(k, fn))
         simd = k.force_simd if k.force_simd is not None else k.force
-        ns[f"k{i}_force_simd_inl"] = _inlined(simd, memo)
+        ns[f"k{i}_force_simd_inl"] = inl(simd)
     exec(compile(src, "<granular.numerics.links>", "exec"), ns)  # noqa: S102
     # the per-kind loops are numba functions before the dispatches that call them are
     # compiled (numba resolves a function's globals when it compiles it). The loops and

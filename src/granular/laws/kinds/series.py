@@ -436,7 +436,7 @@ KIND = LawKind(
     force=_series_force, energy=_series_energy, stiffness=_series_stiffness,
     approach_for_energy=_series_d_energy, approach_for_force=_series_d_force,
     softening=_series_softening, valid_approach=_series_valid, parse=parse, width=_width,
-    valid_strain=LINEAR_STRAIN,
+    valid_strain=LINEAR_STRAIN, inline=False,
     validity="its table's calibrated range (valid_approach), and small-strain elasticity "
              "of its parts: holds to an approach of 10 % of the centre distance",
     description="parts in series at a common force: power-law compliances plus a "
