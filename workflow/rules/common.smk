@@ -248,13 +248,27 @@ class Target:
     tables: dict
     values: Values | None
     paper: dict
+    #: its studies integrate chains with the kernel, so they wait for numba's cache to be
+    #: filled once (rule numba_warmup) instead of each compiling it
+    kernel: bool = True
+
+
+#: the flag of the rule that fills numba's cache of the kernel (rules/targets.smk)
+WARMUP = "results/logs/numba_warmup.txt"
+
+
+def _warm(t):
+    """The warm-up's flag as an input of a target's studies (none for a target without
+    the kernel); ancient, so that a warm-up run again reruns no study."""
+    return [ancient(WARMUP)] if t.kernel else []
 
 
 #: every target's table, filled by its .smk file through target()
 TARGETS = {}
 
 
-def target(name, *, title, studies, figures=None, tables=None, values=None, paper=None):
+def target(name, *, title, studies, figures=None, tables=None, values=None, paper=None,
+           kernel=True):
     """Register a target's table (its rules are made by rules/targets.smk)."""
     studies = {k: (v if isinstance(v, Study) else Study(v)) for k, v in studies.items()}
     for s, st in studies.items():
@@ -264,7 +278,7 @@ def target(name, *, title, studies, figures=None, tables=None, values=None, pape
         if st.materials is None:
             st.materials = materials_of(st.cfg)
     TARGETS[name] = Target(name, title, studies, figures or {}, tables or {}, values,
-                           paper or {})
+                           paper or {}, kernel)
     # a bare function name is one of the target's figures module
     for items in (figures or {}, tables or {}):
         for k, item in items.items():
@@ -323,9 +337,11 @@ def _producers():
         return f"{t}_merge/{name}" if TARGETS[t].studies[name].chunks > 1 else \
             f"{t}_study/{name}"
 
+    jobs["numba_warmup/warmup"] = []
     for t in TARGETS.values():
         for s, st in t.studies.items():
-            deps = [producer(p) for p in _inputs_of(t.name, st.inputs)]
+            deps = [producer(p) for p in _inputs_of(t.name, st.inputs)] + (
+                ["numba_warmup/warmup"] if t.kernel else [])
             if st.chunks > 1:
                 chunks = [f"{t.name}_chunk/{s}.{k}" for k in range(st.chunks)]
                 for c in chunks:

@@ -23,6 +23,8 @@ def _fig(inputs, name):
 target(
     "contact_laws",
     title="Contact laws",
+    # the FE calibrations: they run while the kernel is compiled for the others
+    kernel=False,
     studies={**{f: _family(f) for f in _CL["families"]},
              "mesh_study": Study({**_CL["mesh_study"], "mesh": _CL["mesh"]})},
     figures={"fig24a": _fig(["tubes_al6061", "tubes_al6061_boxed"], "fig24a"),

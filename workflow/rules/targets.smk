@@ -21,6 +21,7 @@ for _t in TARGETS.values():
                 f"{_t.name}_study"
             input:
                 lambda w, t=_t: _inputs_of(t.name, t.studies[w.study].inputs),
+                kernel=_warm(_t),
             output:
                 f"results/{_t.name}/{{study}}.nc",
             wildcard_constraints:
@@ -50,6 +51,7 @@ for _t in TARGETS.values():
                 f"{_t.name}_chunk"
             input:
                 lambda w, t=_t: _inputs_of(t.name, t.studies[w.study].inputs),
+                kernel=_warm(_t),
             output:
                 f"results/{_t.name}/chunks/{{study}}.{{chunk}}.nc",
             wildcard_constraints:

@@ -31,10 +31,12 @@ table = {name: Material(name, float(m["E"]), float(m["rho"]), float(m["nu"]))
 logging.info("start %s with materials %s", snakemake.params.func, sorted(table))
 kwargs = {"materials": table}
 try:
-    for path in snakemake.input:  # datasets the study builds on: the ones it expects
-        open_study(path, snakemake.params.expect.get(str(path)))
-    if len(snakemake.input):
-        kwargs["inputs"] = [str(p) for p in snakemake.input]
+    # the datasets the study builds on (the warm-up's flag is an input only for order)
+    data = [str(p) for p in snakemake.input if str(p) in snakemake.params.expect]
+    for path in data:
+        open_study(path, snakemake.params.expect[path])
+    if data:
+        kwargs["inputs"] = data
     with clock.compiling():
         with clock.imports():
             fn = getattr(importlib.import_module(module), func)
