@@ -115,6 +115,7 @@ TOLERANCES: tuple[tuple[str, Tolerance, str], ...] = (
      "the largest force of a 20 ms run at a contact, reached in late collisions that "
      "amplify round-off (moved 15 %; the first-hump forces F_first agree to 1e-11)"),
     ("ch5/*:alpha_max", Tolerance(rtol=0.5), "ratios of F_max (moved 18 %)"),
+    ("ch5/*:alpha_c_max", Tolerance(rtol=0.5), "alpha_c of the run maxima, as alpha_max"),
 )
 
 

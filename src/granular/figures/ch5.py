@@ -23,6 +23,12 @@ __all__ = ["fig43", "fig44", "fig45", "fig46", "fig47", "fig48", "fig49", "fig50
            "values", "headline", "grid"]
 
 MODEL = "DEM: brass cylinders, Palmgren / FE tube law, elliptical-Hertz sphere striker"
+#: Why the figures and tables show the first humps' alpha_c and not the run maxima
+#: (``F_max``, ``alpha_max`` of the datasets): the largest force of a whole run is
+#: reached in late collisions of separated particles, which amplify round-off; a change
+#: of 1e-11 in a tube calibration moves one by 13 % while the first humps agree to 1e-12.
+NOT_DRAWN = ("The run maxima (F_max, alpha_max in the datasets) are not shown: reached "
+             "in late collisions that amplify round-off, they are not reproducible.")
 BRASS = {"E": 103.0e9, "rho": 8500.0}
 
 
@@ -79,10 +85,10 @@ def _curve(ax, ds: xr.Dataset, x: str, label: str, log: bool = False,
            transform=None) -> tuple[np.ndarray, np.ndarray]:
     xs = ds[x].values if transform is None else transform(ds[x].values)
     order = np.argsort(xs)
-    af, am = _alpha(ds, "first"), _alpha(ds, "max")
+    # the run maxima (alpha_max of the dataset) are not drawn: see NOT_DRAWN
+    af = _alpha(ds, "first")
     ax.plot(xs[order], af[order], "o-", color="C0", ms=4,
             label="first hump (alpha_c)")
-    ax.plot(xs[order], am[order], "s:", color="C1", ms=3, label="run maxima")
     ax.set(xlabel=label, ylabel="compression ratio F3/F1")
     if log:
         ax.set_xscale("log")
@@ -145,19 +151,17 @@ def fig46(ex: xr.Dataset, sweep: xr.Dataset, solid: xr.Dataset, mass: xr.Dataset
     a2 = fig.add_subplot(gs[:, 1])
     try:
         k1 = _at(mass, mass=1.0)
-        uniform = (np.array([1.0]), _alpha(mass, "first")[[k1]], _alpha(mass, "max")[[k1]])
+        uniform = (np.array([1.0]), _alpha(mass, "first")[[k1]])
     except KeyError:
-        uniform = (np.array([]), np.array([]), np.array([]))
+        uniform = (np.array([]), np.array([]))
     for ds, col, mk, lab, extra in (
             (sweep, "C0", "o-", "outer R/t = 3 tubes (t1,3 = 3.175 mm)", None),
             (solid, "C2", "D-", "outer solid (t1,3 = R)", uniform)):
-        xs, af, am = ds.thickness.values, _alpha(ds, "first"), _alpha(ds, "max")
+        xs, af = ds.thickness.values, _alpha(ds, "first")
         if extra is not None:
-            xs, af, am = (np.concatenate([extra[0], xs]), np.concatenate([extra[1], af]),
-                          np.concatenate([extra[2], am]))
+            xs, af = np.concatenate([extra[0], xs]), np.concatenate([extra[1], af])
         o = np.argsort(xs)
         a2.plot(xs[o], af[o], mk, color=col, ms=4, label=f"{lab}, first hump")
-        a2.plot(xs[o], am[o], ":", color=col, lw=1, label=f"{lab}, run maxima")
     pv = _pv(paper, "ch5.thickness_2.67")
     if pv is not None:
         a2.plot([8.0 / 3.0], [pv], "r*", ms=11, label=f"text: {pv:g} at 2.67")
@@ -396,7 +400,6 @@ def table10(exp: xr.Dataset, stem: str | Path, paper: dict | None = None) -> pd.
         rows.append({
             "configuration": str(c),
             "alpha_c DEM, film sensors (first humps)": float(d.alpha_c),
-            "alpha_c DEM, run maxima": float(d.alpha_c_max),
             "alpha_c DEM, sensor particles 2 and 14": float(d.alpha_c_particle),
             **({"alpha_c DEM, outer parts solid": float(d.alpha_c_outer_solid),
                 "solid reading": str(d.alpha_c_outer_solid_note.values)}
@@ -412,7 +415,7 @@ def table10(exp: xr.Dataset, stem: str | Path, paper: dict | None = None) -> pd.
             "column shows what an instrumented particle (App. D) would read instead. "
             "Outer parts solid: the other reading of the hollow configurations' t1,3 "
             "(t1,3 = R, Table 9 calls them hollow); first local maxima: the other "
-            "reading of the first peak.")
+            "reading of the first peak. " + NOT_DRAWN)
     return write_table(pd.DataFrame(rows), stem, note)
 
 

@@ -677,11 +677,13 @@ def _members_dataset(cases: list[Case], index: list[int], meas: list[dict],
             "t_first": (mc, arr("t_first"), {"units": "s", "long_name":
                                              "time of that maximum"}),
             "F_max": (mc, arr("max"), {"units": "N", "long_name":
-                                       "largest force of the run at the contact"}),
+                                       "largest force of the run at the contact (not "
+                                       "reproducible: late collisions amplify round-off)"}),
             "alpha_first": (mr, arr("alpha_first"), {"units": "1", "long_name":
                                                      "compression ratio of first humps"}),
             "alpha_max": (mr, arr("alpha_max"), {"units": "1", "long_name":
-                                                 "compression ratio of run maxima"}),
+                                                 "compression ratio of run maxima (not "
+                                                 "reproducible, as F_max)"}),
             "F_first_max": (mc, arr("first_max"), {"units": "N", "long_name":
                                                    "first local maximum of the contact's "
                                                    "first hump"}),
