@@ -31,10 +31,13 @@ table = {name: Material(name, float(m["E"]), float(m["rho"]), float(m["nu"]))
 logging.info("start %s with materials %s", snakemake.params.func, sorted(table))
 kwargs = {"materials": table}
 try:
-    # the datasets the study builds on (the warm-up's flag is an input only for order)
-    data = [str(p) for p in snakemake.input if str(p) in snakemake.params.expect]
+    # the datasets the study builds on; the warm-up's flag (input "kernel") is an input
+    # only for the order of the jobs
+    flag = snakemake.input.get("kernel", [])
+    flag = {flag} if isinstance(flag, str) else {str(p) for p in flag}
+    data = [str(p) for p in snakemake.input if str(p) not in flag]
     for path in data:
-        open_study(path, snakemake.params.expect[path])
+        open_study(path, snakemake.params.expect.get(path))
     if data:
         kwargs["inputs"] = data
     with clock.compiling():
