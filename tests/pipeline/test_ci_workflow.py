@@ -238,8 +238,8 @@ def test_two_clean_runs_give_bitwise_identical_data(ci_run, tmp_path):
     work = gate.scratch_copy(tmp_path / "second")
     every = sorted(p.relative_to(ci_run) for p in gate.study_datasets(ci_run / "results"))
     # chapters (ch1-3: 15, ch4_hc: 9, ch4_kirigami: 6, ch5: 16 maps and 3 studies),
-    # contact_laws (11), numerics
-    assert len(every) == 60 + len(NUMERICS_SCENES)
+    # contact_laws (11), numerics (its scenes and the speed-up against chain length)
+    assert len(every) == 60 + len(NUMERICS_SCENES) + 1
     subset = [f"results/{d}.nc" for d in REPRO_DATASETS]
     # the subset reaches every rule that the whole set of datasets needs
     assert dry_jobs(ci_run, *subset, "--forceall").keys() == dry_jobs(

@@ -143,10 +143,12 @@ def test_captions_name_kind_and_model(report):
     figs = {p: r for p, r in results.items()
             if "/figures/" in p and "/figures/numerics/" not in p}
     assert len(figs) == 55
-    # the numerics study's work-precision figures: one per scene, not the dissertation's
+    # the numerics study's figures, not the dissertation's: one work-precision figure
+    # per scene, and the speed-up against chain length
     num = {p: r for p, r in results.items() if "/figures/numerics/" in p}
     scenes = yaml.safe_load((REPO / "config" / "numerics.yaml").read_text())["numerics"]
-    assert len(num) == len(scenes["scenes"]), sorted(num)
+    assert len(num) == len(scenes["scenes"]) + 1, sorted(num)
+    assert "results/figures/numerics/ratio_vs_n.png" in num
     for p, r in num.items():
         assert r["labels"]["kind"] == "numerics", p
         assert "work-precision" in r["caption"] and "DEM model" in r["caption"], p

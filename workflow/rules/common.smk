@@ -248,19 +248,13 @@ class Target:
     tables: dict
     values: Values | None
     paper: dict
-    #: its studies integrate chains with the kernel, so they wait for numba's cache to be
-    #: filled once (rule numba_warmup) instead of each compiling it
+    #: its studies integrate chains with the kernel; False: they do not (the FE
+    #: calibrations), and run first, while rule numba_warmup compiles the kernel
     kernel: bool = True
 
 
-#: the flag of the rule that fills numba's cache of the kernel (rules/targets.smk)
+#: the flag of the rule that fills numba's cache of the kernel (rules/warmup.smk)
 WARMUP = "results/logs/numba_warmup.txt"
-
-
-def _warm(t):
-    """The warm-up's flag as an input of a target's studies (none for a target without
-    the kernel); ancient, so that a warm-up run again reruns no study."""
-    return [ancient(WARMUP)] if t.kernel else []
 
 
 #: every target's table, filled by its .smk file through target()
@@ -340,8 +334,7 @@ def _producers():
     jobs["numba_warmup/warmup"] = []
     for t in TARGETS.values():
         for s, st in t.studies.items():
-            deps = [producer(p) for p in _inputs_of(t.name, st.inputs)] + (
-                ["numba_warmup/warmup"] if t.kernel else [])
+            deps = [producer(p) for p in _inputs_of(t.name, st.inputs)]
             if st.chunks > 1:
                 chunks = [f"{t.name}_chunk/{s}.{k}" for k in range(st.chunks)]
                 for c in chunks:

@@ -21,7 +21,6 @@ for _t in TARGETS.values():
                 f"{_t.name}_study"
             input:
                 lambda w, t=_t: _inputs_of(t.name, t.studies[w.study].inputs),
-                kernel=_warm(_t),
             output:
                 f"results/{_t.name}/{{study}}.nc",
             wildcard_constraints:
@@ -35,6 +34,9 @@ for _t in TARGETS.values():
                 expect=lambda w, t=_t: {p: expected(p) for p in _inputs_of(
                     t.name, t.studies[w.study].inputs)},
                 benchmark=lambda w, t=_t: f"results/benchmarks/{t.name}_study/{w.study}.tsv",
+            # the FE calibrations first (the other chapters read them), while the
+            # kernel is compiled once (rules/warmup.smk)
+            priority: 0 if _t.kernel else 50
             log:
                 f"results/logs/{_t.name}_{{study}}.log",
             benchmark:
@@ -51,7 +53,6 @@ for _t in TARGETS.values():
                 f"{_t.name}_chunk"
             input:
                 lambda w, t=_t: _inputs_of(t.name, t.studies[w.study].inputs),
-                kernel=_warm(_t),
             output:
                 f"results/{_t.name}/chunks/{{study}}.{{chunk}}.nc",
             wildcard_constraints:
@@ -167,6 +168,7 @@ for _t in TARGETS.values():
         input:
             [f"results/{_t.name}/{s}.nc" for s in _t.studies],
             _paths,
+            [WARMUP] if _t.kernel else [],
 
 
 #: every values file (for the paper-vs-pipeline table) and every study dataset (for the

@@ -31,15 +31,10 @@ table = {name: Material(name, float(m["E"]), float(m["rho"]), float(m["nu"]))
 logging.info("start %s with materials %s", snakemake.params.func, sorted(table))
 kwargs = {"materials": table}
 try:
-    # the datasets the study builds on; the warm-up's flag (input "kernel") is an input
-    # only for the order of the jobs
-    flag = snakemake.input.get("kernel", [])
-    flag = {flag} if isinstance(flag, str) else {str(p) for p in flag}
-    data = [str(p) for p in snakemake.input if str(p) not in flag]
-    for path in data:
-        open_study(path, snakemake.params.expect.get(path))
-    if data:
-        kwargs["inputs"] = data
+    for path in snakemake.input:  # datasets the study builds on: the ones it expects
+        open_study(path, snakemake.params.expect.get(str(path)))
+    if len(snakemake.input):
+        kwargs["inputs"] = [str(p) for p in snakemake.input]
     with clock.compiling():
         with clock.imports():
             fn = getattr(importlib.import_module(module), func)
