@@ -119,6 +119,25 @@ def squeeze_section() -> list[str]:
     return lines + [""]
 
 
+def _point_mass_pair(law, mc: float, V: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """Two point masses ``mc`` [kg] meeting at ``V`` [m/s] through ``law`` (force [N]
+    of the approach [m]): DOP853 at rtol 1e-10 to their separation. Returns the contact
+    time [s], 20001 times over it [s] and the force at those times [N]."""
+
+    def rhs(t, y):
+        d = y[0] - y[1]
+        F = law(d) if d > 0 else 0.0
+        return [y[2], y[3], -F / mc, F / mc]
+
+    sol = solve_ivp(rhs, (0, 1.0), [0, 0, V, 0], method="DOP853", rtol=1e-10,
+                    atol=1e-16, dense_output=True,
+                    events=[lambda t, y: (y[0] - y[1]) if t > 1e-7 else 1.0])
+    te = sol.t_events[0][0]
+    tt = np.linspace(0, te, 20001)
+    Y = sol.sol(tt)
+    return te, tt, law(np.maximum(Y[0] - Y[1], 0.0))
+
+
 def _openings(t: np.ndarray, F: np.ndarray, t_max: float) -> int:
     """Times the contact opens (force back to zero) after first touch, before t_max."""
     sel = t <= t_max
@@ -147,21 +166,8 @@ def tube_section(V: float = 0.5, cases=((2e-4, 0.4, 2, True), (1e-4, 0.35, 2, Tr
                     large_deformation=large)
         m = half_section((R,), sec.r_void, h_contact=h, grading=g, n_through=nt)
         ch = Chain.build([Body(m, (AL,), velocity=V), Body(m, (AL,))], o)
-        mc = ch.body_mass(0)
         law = PchipInterpolator(Fw.x * 2.0, Fw(Fw.x))
-
-        def rhs(t, y, law=law, mc=mc):
-            d = y[0] - y[1]
-            F = law(d) if d > 0 else 0.0
-            return [y[2], y[3], -F / mc, F / mc]
-
-        sol = solve_ivp(rhs, (0, 1.0), [0, 0, V, 0], method="DOP853", rtol=1e-10,
-                        atol=1e-16, dense_output=True,
-                        events=[lambda t, y: (y[0] - y[1]) if t > 1e-7 else 1.0])
-        te = sol.t_events[0][0]
-        tt = np.linspace(0, te, 20001)
-        Y = sol.sol(tt)
-        Fd = law(np.maximum(Y[0] - Y[1], 0.0))
+        te, tt, Fd = _point_mass_pair(law, ch.body_mass(0), V)
         r = run(ch, 1.3 * te, n_records=20000)
         F = r.interface_force[:, 0]
         fs = 1.0 / (r.t[1] - r.t[0])
@@ -193,20 +199,7 @@ def pair_section() -> list[str]:
     for h, g in ((1e-4, 0.35), (5e-5, 0.3)):
         m = half_section((R,), 0.0, h_contact=h, grading=g)
         ch = Chain.build([Body(m, (AL,), velocity=V), Body(m, (AL,))], o)
-        mc = ch.body_mass(0)
-
-        def rhs(t, y, mc=mc):
-            d = y[0] - y[1]
-            F = law(d) if d > 0 else 0.0
-            return [y[2], y[3], -F / mc, F / mc]
-
-        sol = solve_ivp(rhs, (0, 1.0), [0, 0, V, 0], method="DOP853", rtol=1e-10,
-                        atol=1e-16, dense_output=True,
-                        events=[lambda t, y: (y[0] - y[1]) if t > 1e-7 else 1.0])
-        te = sol.t_events[0][0]
-        tt = np.linspace(0, te, 20001)
-        Y = sol.sol(tt)
-        Fd = law(np.maximum(Y[0] - Y[1], 0.0))
+        te, tt, Fd = _point_mass_pair(law, ch.body_mass(0), V)
         r = run(ch, 1.5 * te, n_records=3000, stop_when_separated=True)
         F = r.interface_force[:, 0]
         on = np.nonzero(F > 0)[0]

@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from granular.base.errors import SceneError
-from granular.base.materials import Material
+from granular.base.materials import Material, load_materials
 
 from .meshes import half_section
 from .model import Body, Chain, Options, run
@@ -41,10 +41,7 @@ from .model import Body, Chain, Options, run
 if TYPE_CHECKING:
     import xarray as xr
 
-__all__ = ["HCRun", "hc_chain", "hc_dataset", "AL6061"]
-
-#: Zhang sec. 4.1.1.1 (E, nu) and 4.1.3.1 (rho)
-AL6061 = Material("al6061_ch4", 68.9e9, 2700.0, 0.33, "Zhang sec. 4.1.1.1, 4.1.3.1")
+__all__ = ["HCRun", "hc_chain", "hc_dataset"]
 
 
 @dataclass
@@ -102,7 +99,7 @@ def _lowpass(t: np.ndarray, y: np.ndarray, fc: float) -> np.ndarray:
 
 
 def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
-             mass_ratio: float = 1.0, material: Material = AL6061, a: float = 0.01905,
+             mass_ratio: float = 1.0, material: Material | None = None, a: float = 0.01905,
              length: float = 0.01905, duration: float | None = None,
              h_contact: float = 2e-4, grading: float = 0.4, n_through: int = 2,
              ring_dynamics: bool = True, large_deformation: bool = True,
@@ -120,7 +117,8 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
         R/t, >= 1.5 (1: solid is not a tube here).
     mass_ratio : float
         M/m, in (0, 100].
-    material : Material
+    material : Material, optional
+        The tubes' material; default ``al6061_ch4`` of ``config/materials.yaml``.
     a, length : float
         Outer diameter and length [m].
     duration : float, optional
@@ -150,6 +148,8 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
             raise SceneError(key, f"must be in ({lo:g}, {hi:g}], got {val!r}")
     if not (isinstance(r_over_t, (int, float)) and 1.5 <= r_over_t <= 100):
         raise SceneError("r_over_t", f"must be in [1.5, 100], got {r_over_t!r}")
+    if material is None:
+        material = load_materials()["al6061_ch4"]
     R = a / 2.0
     r_void = R - R / r_over_t
     dur = (n + 3) * 120e-6 if duration is None else float(duration)
