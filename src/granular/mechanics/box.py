@@ -32,8 +32,18 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.sparse.linalg import splu
 
+from ._cholesky import NotPositiveDefinite
 from .cylinders import Curve, Section, _johnson_force, _softest, hertz_half_width
-from .fem import Model, _collect, _nl_assemble, _response, _stiffness, _store, build_model
+from .fem import (
+    Model,
+    _collect,
+    _Held,
+    _nl_assemble,
+    _response,
+    _store,
+    _SuperLUOnUnknowns,
+    build_model,
+)
 from .mesh import quarter_mesh
 
 __all__ = ["BoxedCurve", "SideWall", "side_wall", "solve_boxed", "compress_boxed",
@@ -105,9 +115,18 @@ def solve_boxed(model: Model, wall: SideWall, w: np.ndarray, clearance: float,
         Outward displacement of the side point ``(r_out, 0)`` [m].
     """
     basis = model.basis
-    K_lin = None if nonlinear else _stiffness(model)
+    # the small-strain stiffness on the model's own pattern (the tangent at u = 0),
+    # which the Cholesky of the free block is built for
+    K_lin = None if nonlinear else _nl_assemble(model, np.zeros(basis.N))[0]
+
+    # the assembly at the last converged state, where the next load's Newton starts
+    at_u = None
 
     def assemble(u):
+        nonlocal at_u
+        if at_u is not None:
+            K_r, at_u = at_u, None
+            return K_r
         if nonlinear:
             return _nl_assemble(model, u)
         return K_lin, K_lin @ u
@@ -129,6 +148,7 @@ def solve_boxed(model: Model, wall: SideWall, w: np.ndarray, clearance: float,
             unknown = np.setdiff1d(model.free, presc)
             target = np.concatenate([model.gap0[held_top] - wi,
                                      x_wall - wall.x0[held_side]])
+            held = _Held(model, presc)
             lu = None
             last = np.inf
             for it in range(max_newton):
@@ -137,17 +157,28 @@ def solve_boxed(model: Model, wall: SideWall, w: np.ndarray, clearance: float,
                 res_norm = np.linalg.norm(r[unknown])
                 if it > 0 and res_norm < rtol * max(
                         np.linalg.norm(r[presc]), 1e-300) and not dp.any():
+                    at_u = (K, r)
                     break
-                Ku = K[unknown]
-                rhs = -r[unknown] - Ku[:, presc] @ dp
+                rhs = -r[unknown]
+                if dp.any():  # the held nodes move: K_{unknown, presc} dp
+                    v = np.zeros(basis.N)
+                    v[presc] = dp
+                    rhs -= (K @ v)[unknown]
+                # the factorization is reused while it still shrinks the residual
+                # tenfold per iteration; held DOFs keep their place in the free
+                # block, so one symbolic Cholesky serves every contact set
                 if lu is None or res_norm > 0.1 * last:
-                    lu = splu(Ku[:, unknown].tocsc())
+                    try:
+                        lu = held.factor(K.data)
+                    except NotPositiveDefinite:
+                        lu = _SuperLUOnUnknowns(splu(K[unknown][:, unknown].tocsc()))
                 last = res_norm
                 du = lu.solve(rhs)
                 u[unknown] += du
                 u[presc] = target
                 if it > 0 and np.abs(du).max() < 1e-10 * wi:
-                    _, r = assemble(u)
+                    K, r = assemble(u)
+                    at_u = (K, r)
                     break
             else:
                 raise RuntimeError(f"Newton did not converge at w = {wi:.3e} m (boxed)")
