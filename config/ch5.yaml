@@ -18,7 +18,8 @@ ch5:
     hump_threshold: 0.2     # first hump: samples above this fraction of the maximum
     duration_per_part: 2.5e-4  # s of run time per part; doubled for a member whose
                             # receiving-part pulse has not passed (see studies/ch5.py)
-    chunks: 2               # jobs per map: `--cores 2` runs two at once
+    chunks: 1               # jobs per map: the 16 maps already fill two cores, and a
+                            # chunk job costs ~1 s of start-up; a cluster may split
 
   # Each map: `layers` and its axes; `chunks` overrides the chain's.
   maps:
