@@ -351,10 +351,31 @@ def _say(kind: str, message: str) -> None:
         pass
 
 
+def _stopped_line(name: str) -> str:
+    return f"{name}; " + (f"after {_written[0]} was written" if _written
+                          else "nothing was written")
+
+
+def _on_unraisable(hook: Any) -> None:
+    """An interrupt raised where Python cannot pass it on, inside a C callback (numba's
+    compiler calls back into Python while it compiles on a cold cache), would be printed
+    as "Exception ignored ... Traceback" and then lost, the run going on: end the
+    process here as :func:`main` would. Anything else goes to Python's own hook."""
+    exc = hook.exc_value
+    if isinstance(exc, Interrupted):
+        import os
+
+        _say("interrupted", _stopped_line(exc.signame))
+        os._exit(128 + exc.signum)
+    sys.__unraisablehook__(hook)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status (see the module docstring)."""
     _install_signal_handlers()
     debug = "--debug" in (sys.argv[1:] if argv is None else argv)
+    if argv is None and not debug:  # a program, not a call (the hook ends the process)
+        sys.unraisablehook = _on_unraisable
     try:
         code = _main(argv, debug)
         if argv is None:  # done: a signal during the interpreter's teardown changes nothing
@@ -367,8 +388,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt as exc:  # Interrupted, or Ctrl-C before the handlers
         signum = exc.signum if isinstance(exc, Interrupted) else int(signal.SIGINT)
         name = exc.signame if isinstance(exc, Interrupted) else "SIGINT"
-        _say("interrupted", f"{name}; " + (f"after {_written[0]} was written" if _written
-                                             else "nothing was written"))
+        _say("interrupted", _stopped_line(name))
         if debug:
             raise
         if argv is None:  # a program, not a call: skip numba's 0.3 s of interpreter teardown

@@ -777,6 +777,35 @@ def test_sigkill_during_a_write_leaves_only_a_hidden_temp_that_the_next_run_remo
     assert sorted(x.name for x in tmp_path.iterdir()) == ["big.yaml", "out.nc", "small.yaml"]
 
 
+def test_interrupt_while_numba_compiles_is_one_line(tmp_path):
+    """SIGINT while numba compiles the kernel on a cold cache (its own, empty): the
+    compiler calls back into Python, where the interrupt cannot propagate; Python would
+    print "Exception ignored ... Traceback" and go on (exit 0, or an internal error
+    from the half-compiled library). The CLI must still stop with the one line and 130.
+    The moments are fractions of an uninterrupted cold check (about 10 s here)."""
+    (tmp_path / "s.yaml").write_text(GOOD_TEXT)
+
+    def cold(i: int, delay: float | None) -> tuple[int, str, float]:
+        env = dict(_env(), NUMBA_CACHE_DIR=str(tmp_path / f"numba{i}"))
+        t0 = time.perf_counter()
+        p = subprocess.Popen([sys.executable, "-m", "granular.cli", "check", "s.yaml"],
+                             cwd=tmp_path, env=env, stdin=subprocess.DEVNULL,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             preexec_fn=_sigint_default)
+        if delay is not None:
+            time.sleep(delay)
+            p.send_signal(signal.SIGINT)
+        _out, err = p.communicate(timeout=300)
+        return p.returncode, err.decode(), time.perf_counter() - t0
+
+    rc, err, took = cold(0, None)
+    assert rc == 0, err
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        results = list(pool.map(lambda a: cold(*a), [(1, 0.35 * took), (2, 0.7 * took)]))
+    for rc, err, _ in results:
+        assert (rc, err) == (130, "granular: interrupted: SIGINT; nothing was written\n")
+
+
 def test_interrupt_at_any_moment_of_start_up_is_one_line(tmp_path):
     """SIGINT while the CLI imports its modules (yaml, numpy, numba) and builds the
     scene: one line and 130, or a completed check; never a traceback. (The first few
