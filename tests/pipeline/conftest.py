@@ -4,6 +4,8 @@ that edit files work on copies of it (:func:`clone_run`)."""
 
 from __future__ import annotations
 
+import fcntl
+import os
 import re
 import shutil
 import subprocess
@@ -54,19 +56,46 @@ def clone_run(run_dir: Path, dest: Path) -> Path:
     return dest
 
 
+def _build_ci_run(root: Path) -> Path:
+    work = gate.scratch_copy(root)
+    t0 = time.perf_counter()
+    smk(work, "--cores", "2", timeout=CI_RUN_TIMEOUT)
+    elapsed = time.perf_counter() - t0
+    gate.copy_numba_cache(work / "src", REPO / "src", overwrite=False)
+    ARTIFACTS.mkdir(exist_ok=True)
+    (ARTIFACTS / "ci_pipeline_time.txt").write_text(
+        f"CI configuration, every chapter, from clean, --cores 2: {elapsed:.1f} s\n")
+    return work
+
+
 @pytest.fixture(scope="session")
 def ci_run(tmp_path_factory) -> Path:
     """The CI configuration built once from a clean scratch copy (no results; numba's
     cache as the repository has it); its wall time is written to
     test-artifacts/ci_pipeline_time.txt. Afterwards the code numba compiled for the
-    run goes into the repository's own ``__pycache__`` folders, so that later scratch
-    copies and the in-process tests start warm (gate.copy_numba_cache)."""
-    work = gate.scratch_copy(tmp_path_factory.mktemp("ci_run"))
-    t0 = time.perf_counter()
-    smk(work, "--cores", "2", timeout=CI_RUN_TIMEOUT)
-    elapsed = time.perf_counter() - t0
-    gate.copy_numba_cache(work / "src", REPO / "src")
-    ARTIFACTS.mkdir(exist_ok=True)
-    (ARTIFACTS / "ci_pipeline_time.txt").write_text(
-        f"CI configuration, every chapter, from clean, --cores 2: {elapsed:.1f} s\n")
+    run goes into the repository's own ``__pycache__`` folders where they lack it, so
+    that later scratch copies and the in-process tests start warm
+    (gate.copy_numba_cache).
+
+    Under pytest-xdist the workers share one build: the first to ask builds it under a
+    file lock in the session's common temporary folder, the others wait for it (a
+    failed build is reported to each of them, not retried). Tests never edit it; those
+    that edit files work on copies (:func:`clone_run`)."""
+    if "PYTEST_XDIST_WORKER" not in os.environ:
+        return _build_ci_run(tmp_path_factory.mktemp("ci_run"))
+    root = tmp_path_factory.getbasetemp().parent / "ci_run_shared"
+    root.mkdir(exist_ok=True)
+    work, failed = root / "run", root / "FAILED"
+    with open(root / "lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if failed.exists():
+            pytest.fail("the shared CI build failed in another worker:\n"
+                        + failed.read_text()[-4000:])
+        if not (root / "DONE").exists():
+            try:
+                _build_ci_run(work)
+            except BaseException as exc:
+                failed.write_text(str(exc))
+                raise
+            (root / "DONE").write_text("")
     return work

@@ -20,17 +20,19 @@ import yaml
 from granular.io import report as rp
 
 from . import browser
-from .conftest import ARTIFACTS, REPO, smk
+from .conftest import ARTIFACTS, REPO, clone_run, smk
 
 
 @pytest.fixture(scope="module")
-def report(ci_run) -> Path:
-    r = smk(ci_run, "--report", "results/report.html", "--cores", "2")
+def report(ci_run, tmp_path_factory) -> Path:
+    # on a copy: the shared build stays as it was built while other workers read it
+    work = clone_run(ci_run, tmp_path_factory.mktemp("report") / "run")
+    r = smk(work, "--report", "results/report.html", "--cores", "2")
     # every caption is valid reStructuredText (docutils reports problems as (LEVEL/n))
     problems = [ln for ln in (r.stdout + r.stderr).splitlines()
                 if "(WARNING/" in ln or "(ERROR/" in ln or "(SEVERE/" in ln]
     assert not problems, problems
-    path = ci_run / "results" / "report.html"
+    path = work / "results" / "report.html"
     assert path.stat().st_size > 100_000
     return path
 

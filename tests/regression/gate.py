@@ -279,9 +279,12 @@ def scratch_copy(dest: Path, repo: Path = REPO) -> Path:
 NUMBA_CACHE_FILES = ("*.nbi", "*.nbc", "granular-kernel-registry.sha256")
 
 
-def copy_numba_cache(src_root: Path, dest_root: Path) -> int:
+def copy_numba_cache(src_root: Path, dest_root: Path, overwrite: bool = True) -> int:
     """Copy numba's cache of the package under ``src_root`` to the same folders under
-    ``dest_root``; returns how many files were copied.
+    ``dest_root``; returns how many files were copied. Each file is written beside its
+    target and renamed onto it, so that a process loading the cache at ``dest_root``
+    meanwhile (another test worker) never reads half a file; ``overwrite=False`` keeps
+    the files ``dest_root`` already has (its index may list more specializations).
 
     numba keys a cached function on its source file's modification time and size, not
     on its path, and :func:`scratch_copy` keeps both (``copy2``), so a scratch copy can
@@ -298,8 +301,13 @@ def copy_numba_cache(src_root: Path, dest_root: Path) -> int:
             continue
         for pattern in NUMBA_CACHE_FILES:
             for f in cache.glob(pattern):
+                dest = target / f.name
+                if not overwrite and dest.exists():
+                    continue
                 target.mkdir(exist_ok=True)
-                shutil.copy2(f, target / f.name)
+                part = target / f".{f.name}.{os.getpid()}.part"
+                shutil.copy2(f, part)
+                os.replace(part, dest)
                 n += 1
     return n
 
