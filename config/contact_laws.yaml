@@ -37,6 +37,8 @@ contact_laws:
       nonlinear: true
       yield_stress: 2.70e+8
       box: {inner: 0.01910, guide: 0.01950}
+      chunks: 2             # two jobs (R/t 1st, 4th, 5th and 2nd, 3rd, 6th): the longest
+                            # calibration, on the way to every Chapter 4.1 chain
 
     # Chapter 5 thickness mismatch (sec. 5.1.2, Figs. 46, 47): brass tubes, t1,3 =
     # 3.175 mm (R/t = 3), t2 down to t1,3 / 5.33 (R/t = 16). The chains' contact forces

@@ -11,9 +11,15 @@ _FUNC = {"tube": "tubes", "core_shell": "composites", "sandwich": "composites"}
 
 
 def _family(f):
-    # a family's config: its block with the shared mesh settings
+    # a family's config: its block with the shared mesh settings; a tube family with
+    # `chunks` runs as that many jobs, each a share of its R/t values, then merged
     cfg = {**_CL["families"][f], "mesh": _CL["mesh"]}
-    return Study(cfg, func=f"granular.studies.contact_laws:{_FUNC[cfg['kind']]}")
+    func = f"granular.studies.contact_laws:{_FUNC[cfg['kind']]}"
+    n = int(cfg.pop("chunks", 1))
+    if n == 1:
+        return Study(cfg, func=func)
+    return Study([{**cfg, "chunk": k, "chunks": n} for k in range(n)], func=func, chunks=n,
+                 merge="granular.studies.contact_laws:merge_tubes")
 
 
 def _fig(inputs, name):

@@ -68,6 +68,7 @@ for _t in TARGETS.values():
                     t.name, t.studies[w.study].inputs)},
                 benchmark=lambda w, t=_t: (f"results/benchmarks/{t.name}_chunk/"
                                            f"{w.study}.{w.chunk}.tsv"),
+            priority: 0 if _t.kernel else 50
             log:
                 f"results/logs/{_t.name}_{{study}}.{{chunk}}.log",
             benchmark:

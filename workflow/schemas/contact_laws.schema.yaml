@@ -27,6 +27,8 @@ definitions:
       points: {type: integer, minimum: 3, maximum: 200}
       nonlinear: {type: boolean}
       yield_stress: {$ref: "#/definitions/positive"}
+      chunks: {type: integer, minimum: 1, maximum: 100,
+               description: jobs the R/t values are shared among (back and forth, studies/contact_laws.py)}
       box:
         type: object
         description: the set-up's box (rigid frictionless side walls); inner widths [m]

@@ -46,7 +46,7 @@ from granular.mechanics import box as mbox
 from granular.mechanics import cylinders as cyl
 from granular.physics import composite as C
 
-__all__ = ["tubes", "composites", "mesh_study", "KINDS"]
+__all__ = ["tubes", "merge_tubes", "composites", "mesh_study", "KINDS"]
 
 KINDS = ("tube", "core_shell", "sandwich")
 N_PALMGREN = 10.0 / 9.0
@@ -117,8 +117,24 @@ def _tube_sweep(cfg: dict, materials: dict[str, Material] | None, key: str):
     npts = int(cfg["points"])
     D = (None if "force_range" in cfg
          else float(cfg["setup_range"]) * np.arange(1, npts + 1) / npts)
-    return (mat, float(cfg["a"]), float(cfg["length"]),
-            [float(x) for x in cfg["r_over_t"]], D, None if D is None else D / cyl.SETUP)
+    rts = [float(x) for x in cfg["r_over_t"]]
+    if "chunks" in cfg:  # one job's share of the family (merge_tubes joins them)
+        k, n = int(cfg.get("chunk", 0)), int(cfg["chunks"])
+        if not 0 <= k < n or n > len(rts):
+            raise SceneError("contact_laws.chunks", f"chunk {k} of {n} must be in "
+                                                    f"[0, {n - 1}], at most {len(rts)} "
+                                                    f"(the family's R/t values)")
+        rts = [rt for i, rt in enumerate(rts) if _share(i, n) == k]
+    return (mat, float(cfg["a"]), float(cfg["length"]), rts, D,
+            None if D is None else D / cyl.SETUP)
+
+
+def _share(i: int, n: int) -> int:
+    """The chunk of a family's ``i``-th R/t among ``n``: back and forth (0, 1, ..., n-1,
+    n-1, ..., 0, 0, ...), since a family lists its R/t ascending and a thin tube's
+    solve costs several times a thick one's."""
+    j = i % (2 * n)
+    return j if j < n else 2 * n - 1 - j
 
 
 def _tube_curves(cfg: dict, mat: Material, a: float, length: float, rts: list[float],
@@ -200,6 +216,9 @@ def tubes(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset
     ds.attrs.update({"material": cfg["material"], "E": mat.E, "nu": mat.nu,
                      "rho": mat.rho, "a": a, "length": length,
                      "yield_stress": Y})
+    if "chunks" in cfg:
+        ds.attrs.update({"chunk": int(cfg.get("chunk", 0)), "chunks": int(cfg["chunks"]),
+                         "family_r_over_t": [float(x) for x in cfg["r_over_t"]]})
     if boxed is not None:
         ds.attrs.update({"box_inner": float(cfg["box"]["inner"]),
                          "box_clearance": float(boxed[0].clearance),
@@ -214,6 +233,33 @@ def tubes(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset
     else:
         ds.attrs.update({"setup_range": float(cfg["setup_range"]),
                          "fit": "least squares of ln F on ln D over D in (0, setup_range]"})
+    return ds
+
+
+def merge_tubes(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
+                ) -> xr.Dataset:
+    """Join a tube family's chunk datasets (``inputs``, each a share of its R/t values,
+    :func:`_share`) in the family's order; check they are whole.
+    Each R/t is its own mesh and solve, so the joined dataset is the one job's."""
+    t0 = time.perf_counter()
+    parts = [xr.load_dataset(p) for p in inputs]
+    if not parts:
+        raise SceneError("contact_laws.chunks", "no chunk datasets to merge")
+    order = [float(x) for x in parts[0].attrs["family_r_over_t"]]
+    ds = xr.concat(parts, dim="geometry", data_vars="minimal", coords="minimal",
+                   compat="override", join="override")
+    got = [float(x) for x in ds.r_over_t.values]
+    if sorted(got) != sorted(order) or len(set(got)) != len(got):
+        raise SceneError("contact_laws.chunks", f"the chunks hold R/t {got}, not {order}")
+    # (the coordinate's strings are rebuilt: joined, they take the first part's width)
+    ds = ds.isel(geometry=[got.index(rt) for rt in order]).assign_coords(
+        geometry=[f"R/t={rt:g}" for rt in order])
+    ds.attrs = {k: v for k, v in parts[0].attrs.items()
+                if k not in ("chunk", "chunks", "wall_time", "elements_max")}
+    ds.attrs.update({"elements_max": int(max(p.attrs["elements_max"] for p in parts)),
+                     "chunk_wall_times": [float(p.attrs["wall_time"]) for p in parts],
+                     "wall_time": float(sum(p.attrs["wall_time"] for p in parts))
+                     + time.perf_counter() - t0})
     return ds
 
 
