@@ -9,5 +9,5 @@ properties:
 required: [materials, paper_values]
 patternProperties:
   # one section per target of workflow/rules/ (Snakefile, CHAPTERS)
-  "^(ch[0-9][a-z0-9_]*|contact_laws|numerics)$": {type: object}
+  "^(ch[0-9][a-z0-9_]*|contact_laws|fe_dynamics|numerics)$": {type: object}
 additionalProperties: false

@@ -36,12 +36,12 @@ from granular.base.errors import SceneError
 from granular.base.materials import Material, load_materials
 
 from .meshes import half_section
-from .model import Body, Chain, Options, run
+from .model import Body, Chain, Options, Striker, run
 
 if TYPE_CHECKING:
     import xarray as xr
 
-__all__ = ["HCRun", "hc_chain", "hc_dataset"]
+__all__ = ["HCRun", "hc_chain", "hc_dataset", "lowpass", "sphere_striker"]
 
 
 @dataclass
@@ -84,6 +84,23 @@ class HCRun:
     info: dict = field(default_factory=dict)
 
 
+def lowpass(t: np.ndarray, y: np.ndarray, fc: float) -> np.ndarray:
+    """The measures' low-pass: 4th-order Butterworth at ``fc`` [Hz], forward and
+    backward (no delay), the record padded with zeros before ``t[0]`` (the force is 0
+    before the impact).
+
+    Parameters
+    ----------
+    t : ndarray, shape (n_rec,)
+        Uniform record times [s].
+    y : ndarray, shape (n_rec, ...)
+        Records [any unit].
+    fc : float
+        Cut-off [Hz], below half the record rate.
+    """
+    return _lowpass(t, y, fc)
+
+
 def _lowpass(t: np.ndarray, y: np.ndarray, fc: float) -> np.ndarray:
     from scipy.signal import butter, sosfiltfilt
 
@@ -104,7 +121,8 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
              h_contact: float = 2e-4, grading: float = 0.4, n_through: int = 2,
              ring_dynamics: bool = True, large_deformation: bool = True,
              guide: float | None = None, bulk_viscosity: bool = False,
-             lowpass: float = 20e3, record_interval: float = 0.2e-6) -> HCRun:
+             lowpass: float = 20e3, record_interval: float = 0.2e-6,
+             striker: Striker | None = None) -> HCRun:
     """Run Chapter 4.1's chain and return its particle forces and mitigation ratios.
 
     Parameters
@@ -139,7 +157,14 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
         Cut-off of the low-passed measures [Hz].
     record_interval : float
         Interval of the force records [s].
+    striker : Striker, optional
+        An external striker (e.g. :func:`sphere_striker`) in place of the impactor
+        tube: the FE chain is then the N tubes alone and the striker's own mass and
+        velocity are used (``mass_ratio`` and ``velocity`` only label the run). FE only.
     """
+    if striker is not None and not ring_dynamics:
+        raise SceneError("striker", "an external striker is an FE impactor; the point-mass "
+                                    "chain strikes with a tube")
     if not (isinstance(n, int) and 1 <= n <= 60):
         raise SceneError("n", f"must be an integer in [1, 60], got {n!r}")
     for key, val, lo, hi in (("velocity", velocity, 0.0, 20.0),
@@ -161,19 +186,28 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
     if ring_dynamics:
         mesh = half_section((R,), r_void, h_contact=h_contact, grading=grading,
                             n_through=n_through)
-        bodies = [Body(mesh, (heavy,), velocity=float(velocity), label="impactor")]
+        bodies = [] if striker is not None else [
+            Body(mesh, (heavy,), velocity=float(velocity), label="impactor")]
         bodies += [Body(mesh, (material,), label=f"tube {i + 1}") for i in range(n)]
         o = Options(length=length, large_deformation=large_deformation, guide=guide,
                     bulk_viscosity=bulk_viscosity, wall=True)
-        ch = Chain.build(bodies, o)
+        ch = Chain.build(bodies, o, striker=striker)
         n_rec = max(2, int(round(dur / record_interval)))
         r = run(ch, dur, n_records=n_rec)
         t = r.t
-        F = np.column_stack([r.interface_force, r.wall_force[:, 0]])
-        peaks = np.concatenate([r.peak_interface, r.peak_wall[:1]])
+        if striker is None:
+            F = np.column_stack([r.interface_force, r.wall_force[:, 0]])
+            peaks = np.concatenate([r.peak_interface, r.peak_wall[:1]])
+        else:
+            # walls: the fixed right wall first, then the striker (model.Chain.build)
+            F = np.column_stack([r.wall_force[:, 1], r.interface_force, r.wall_force[:, 0]])
+            peaks = np.concatenate([r.peak_wall[1:2], r.peak_interface, r.peak_wall[:1]])
         info = {**r.info, "dt": r.dt, "steps": r.steps, "energy_error": r.energy_error,
                 "ns_per_element_step": r.ns_per_element_step,
-                "tube_mass": ch.body_mass(1), "impactor_mass": ch.body_mass(0)}
+                "tube_mass": ch.body_mass(len(bodies) - 1),
+                "impactor_mass": striker.mass if striker is not None else ch.body_mass(0),
+                "safety": o.safety, "transit_time_min": ch.transit,
+                "impactor": "striker" if striker is not None else "tube"}
     else:
         t, F, info = _point_masses(n, velocity, r_over_t, mass_ratio, material, a, length,
                                    dur, record_interval)
@@ -290,3 +324,51 @@ def hc_dataset(res: HCRun) -> xr.Dataset:
     for k, v in res.info.items():
         attrs[k] = "none" if v is None else (int(v) if isinstance(v, bool) else v)
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def sphere_striker(sphere: Material, diameter: float, tube: Material, r_tube: float,
+                   mass: float, velocity: float, model: str = "equivalent",
+                   patch: float | None = None, points: int = 160) -> Striker:
+    """A sphere striking the first tube's side, as an external :class:`Striker` of a
+    plane-strain chain.
+
+    Its law is the *local* Hertz indentation of the sphere into a cylinder of the
+    tube's outer radius (:func:`granular.laws.contact.hertz_sphere_cylinder`; the FE
+    body resolves the ring's own compression below it, which the point-mass route adds
+    in series), tabulated piecewise linear on a geometric grid up to three times the
+    approach at which the sphere would stop on a rigid Hertz contact; the last slope
+    continues. Plane strain spreads its force uniformly over the tube's length, where the
+    3D sphere loads one point of it; the patch over which it is spread across the
+    section is by default the Hertz contact radius at that approach.
+
+    Parameters
+    ----------
+    sphere, tube : Material
+        Elastic constants (the sphere's density does not enter: ``mass`` does).
+    diameter : float
+        Sphere diameter [m].
+    r_tube : float
+        Tube outer radius [m].
+    mass, velocity : float
+        Striker mass [kg] and impact speed [m/s].
+    model : {"equivalent", "elliptical"}
+        Hertz form.
+    patch : float, optional
+        Half-width of the loaded patch [m]; it must cover one contact segment of the
+        mesh, so a coarse mesh needs more than a slow impact's contact radius.
+    points : int
+        Points of the tabulated law.
+    """
+    from granular.laws.contact import hertz_sphere_cylinder
+
+    rs = 0.5 * float(diameter)
+    K = float(hertz_sphere_cylinder(sphere, rs, tube, r_tube, model=model).params[0])
+    # the approach at which the whole kinetic energy is in a Hertz contact on a rigid
+    # body: an upper bound of the run's (the tube yields)
+    d_stop = (1.25 * mass * velocity**2 / K) ** 0.4
+    d = np.r_[0.0, np.geomspace(1e-4 * d_stop, 3.0 * d_stop, points - 1)]
+    r1 = rs * r_tube / (rs + r_tube)
+    if patch is None:
+        patch = math.sqrt(math.sqrt(r1 * rs) * d_stop)
+    return Striker(mass=float(mass), velocity=float(velocity), approach=tuple(d),
+                   force=tuple(K * d**1.5), patch=float(patch))

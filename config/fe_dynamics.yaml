@@ -1,0 +1,45 @@
+# Issue 22, phase 2: the elastodynamic FE model (granular.fe_dynamics) against the
+# pipeline's point-mass routes on Chapter 4.1's scene (Zhang sec. 4.1.1.2). The chain
+# block is shared by every set; `set` chooses the chain and cases the study runs:
+#   reduced (default): a short chain at two speeds spanning the text's range, within
+#                      about 60 s of CPU (benchmarks/fe_dynamics_mesh.md: its measures
+#                      mesh-converged);
+#   full:              the text's 20 tubes at its four speeds, mu(16) (estimated 2 h of
+#                      CPU, benchmarks/fe_dynamics_mesh.md), selected by
+#                      snakemake fe_dynamics --cores 1 --config 'fe_dynamics={set: full}'
+fe_dynamics:
+  set: reduced
+  chain:
+    material: al6061_ch4
+    a: 0.01905              # 2R, sec. 4.1.1.1
+    length: 0.01905         # as the calibration's
+    r_over_t: 20            # the baseline, sec. 4.1.3.1
+    mass_ratio: 1
+    lowpass: 2.0e+4         # Hz: keeps the ovalisation mode (3.4-3.6 kHz)
+    arrival_fraction: 0.5   # arrival: tube N's low-passed force first at half its peak
+    record_interval: 5.0e-7 # s
+    # the pipeline's default Ch. 4.1 impactor (config/ch4_hc.yaml chain.impactor); in
+    # FE an external striker on the local Hertz law, spread over a patch of the first
+    # tube's section of this half-width (the Hertz contact radius at 10 m/s; at least
+    # one contact segment of the coarsest mesh)
+    sphere: {material: ptfe_ch4, diameter: 0.01588, hertz: equivalent, patch: 4.1e-4}
+    mesh: {h_contact: 4.0e-4, grading: 0.5}
+  sets:
+    reduced:
+      count: 2
+      probe: 2
+      duration: 5.0e-4      # s: tube 2's low-passed peak at 370-410 us, and its fall
+      # elements through the wall per case: 1 is converged to 0.5 % at 0.1 m/s, 2 is
+      # needed at 10 m/s (1 gives F_N 8 % high; benchmarks/fe_dynamics_mesh.md)
+      cases:
+        - {velocity: 0.1, n_through: 1}
+        - {velocity: 10.0, n_through: 2}
+    full:
+      count: 20
+      probe: 16             # the text's mu(16), sec. 4.1.3.1
+      duration: 2.76e-3     # s: (N + 3) x 120 us
+      cases:
+        - {velocity: 0.1, n_through: 2}
+        - {velocity: 0.5, n_through: 2}
+        - {velocity: 1.0, n_through: 2}
+        - {velocity: 10.0, n_through: 2}

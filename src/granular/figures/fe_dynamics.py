@@ -1,0 +1,115 @@
+"""Figure and table of the FE-vs-DEM study (issue 22, phase 2; the dataset of
+:func:`granular.studies.fe_dynamics.chain`).
+
+The model error of each point-mass route, ``(DEM - FE) / FE``, on Chapter 4.1's reduced
+tube chain, against each route's CPU time. A renderer never simulates: every number is
+read from the dataset.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from granular.figures.plotting import plt, save, write_table
+
+__all__ = ["model_error", "model_error_table"]
+
+#: the panels of the figure: (variable, label)
+PANELS = (("f1_lp", r"peak $F_1$ (low-passed)"), ("fn_lp", r"peak $F_N$ (low-passed)"),
+          ("ratio_lp", r"$F_N/F_1$ (low-passed)"), ("t_arrival", "arrival time at tube N"))
+ROUTE_LABELS = {"fe": "FE (plane strain)", "tabulated": "point masses, tabulated calibration",
+                "power": "point masses, power-law fit"}
+IMPACTOR_LABELS = {"tube": "tube impactor", "sphere": "PTFE sphere impactor"}
+MARKERS = {"tube": "o", "sphere": "^"}
+
+
+def model_error(ds: xr.Dataset, stem: str | Path) -> list[Path]:
+    """Model error of each DEM route against its CPU time (log x), one panel per
+    quantity; the FE runs (the reference) at zero error with their own CPU time.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The ``chain`` study (dims velocity, impactor, route, dem_route).
+    stem : str or Path
+        Output path without suffix.
+    """
+    vel = ds.velocity.values
+    colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(len(vel), 2)))
+    fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.6), sharex=True)
+    cpu = ds.cpu_time
+    for ax, (name, label), tag in zip(axes.flat, PANELS, "abcd", strict=True):
+        ax.axhline(0.0, color="0.6", lw=0.8)
+        for iv, v in enumerate(vel):
+            for imp in ds.impactor.values.astype(str):
+                c = colours[iv]
+                ax.plot(float(cpu.sel(velocity=v, impactor=imp, route="fe")), 0.0,
+                        marker=MARKERS[imp], ms=8, mfc="none", mec="k", ls="none")
+                for route in ds.dem_route.values.astype(str):
+                    e = 100 * float(ds[f"err_{name}"].sel(velocity=v, impactor=imp,
+                                                          dem_route=route))
+                    x = float(cpu.sel(velocity=v, impactor=imp, route=route))
+                    ax.plot(x, e, marker=MARKERS[imp], ms=7, ls="none", mec=c,
+                            mfc=c if route == "tabulated" else "none")
+        ax.set_xscale("log")
+        ax.set_ylabel("(DEM - FE) / FE [%]")
+        # the label as a title: inside the axes it would sit on the points
+        ax.set_title(f"({tag}) {label}", loc="left", fontsize="medium")
+    for ax in axes[1]:
+        ax.set_xlabel("CPU time of the run [s]")
+    # one legend: colour = velocity, marker = impactor, fill = route
+    h = [plt.Line2D([], [], color=colours[iv], marker="s", ls="none", label=f"{v:g} m/s")
+         for iv, v in enumerate(vel)]
+    h += [plt.Line2D([], [], color="0.3", marker=MARKERS[k], ls="none", label=lab)
+          for k, lab in IMPACTOR_LABELS.items()]
+    h += [plt.Line2D([], [], color="0.3", marker="o", ls="none", label="tabulated (filled)"),
+          plt.Line2D([], [], color="0.3", marker="o", mfc="none", ls="none",
+                     label="power law (open)"),
+          plt.Line2D([], [], color="k", marker="o", mfc="none", ls="none",
+                     label="FE reference (black, at 0)")]
+    fig.legend(handles=h, loc="lower center", ncol=4, frameon=False, fontsize="small")
+    fig.suptitle(f"Point masses against plane-strain FE, {int(ds.attrs['count'])} tubes "
+                 f"R/t = {ds.attrs['r_over_t']:g}, M/m = {ds.attrs['mass_ratio']:g}, "
+                 f"low-pass {ds.attrs['lowpass'] / 1e3:g} kHz", fontsize="medium")
+    fig.tight_layout(rect=(0, 0.1, 1, 0.96))
+    return save(fig, stem)
+
+
+def model_error_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
+    """Table: per velocity, impactor and route the measured quantities, the DEM routes'
+    model error against the FE and every route's CPU time; the FE's step, steps,
+    elements and energy error."""
+    rows = []
+    for v in ds.velocity.values:
+        for imp in ds.impactor.values.astype(str):
+            for route in ds.route.values.astype(str):
+                sel = {"velocity": v, "impactor": imp}
+                row = {"v (m/s)": float(v), "impactor": imp, "route": route}
+                for name, _ in PANELS + (("f1_raw", ""), ("fn_raw", "")):
+                    val = float(ds[name].sel(**sel, route=route))
+                    row[name] = val * 1e6 if name == "t_arrival" else val
+                    row[f"err {name}"] = (np.nan if route == "fe" else
+                                          float(ds[f"err_{name}"].sel(**sel, dem_route=route)))
+                row["CPU (s)"] = float(ds.cpu_time.sel(**sel, route=route))
+                fe = route == "fe"
+                row["FE dt (ns)"] = float(ds.fe_dt.sel(**sel)) * 1e9 if fe else np.nan
+                row["FE steps"] = float(ds.fe_steps.sel(**sel)) if fe else np.nan
+                row["FE elements"] = float(ds.fe_elements.sel(**sel)) if fe else np.nan
+                row["FE energy error"] = float(ds.fe_energy_error.sel(**sel)) if fe else np.nan
+                rows.append(row)
+    df = pd.DataFrame(rows).rename(columns={"t_arrival": "t_arrival (us)"})
+    note = (f"Forces in N, arrival in us (tube N's force low-passed at "
+            f"{ds.attrs['lowpass'] / 1e3:g} kHz first at {ds.attrs['arrival_fraction']:g} of "
+            f"its peak); err: (DEM - FE) / FE. FE: plane-strain six-node triangles of every "
+            f"body (granular.fe_dynamics), energy balance refused above "
+            f"{ds.attrs['fe_energy_tolerance']:g}; DEM: point masses on the static "
+            f"calibration ({ds.attrs['calibration']}). Chain: {int(ds.attrs['count'])} "
+            f"tubes on a rigid wall, N = {int(ds.attrs['probe'])}: with a short chain "
+            "F_N/F_1 is not the text's mu(16). Raw FE peaks hold the rings' wall slaps and "
+            "are mesh-converged to about 10-20 % only (benchmarks/fe_dynamics_mesh.md). "
+            "CPU times are this machine's.")
+    return write_table(df, stem, note, floatfmt=".4g")

@@ -1,0 +1,339 @@
+"""Issue 22, phase 2: the elastodynamic FE model against the pipeline's DEM routes.
+
+Zhang sec. 4.1.1.2 ran Chapter 4.1's chains as 3D ABAQUS/Explicit models of every
+tube; the pipeline (target ``ch4_hc``) runs them as point masses whose links are the
+static plane-strain calibration of the tube (``contact_laws/tubes_al6061``). This
+study runs one reduced scene both ways and reports the point-mass routes' model error
+against the FE on the same measures:
+
+* the scene: ``count`` Al 6061 tubes (R/t = 20, 2R = l = 19.05 mm, ``al6061_ch4``) in a
+  row on a fixed rigid wall, struck at each case's velocity by an impactor of the
+  tube's mass (M/m = 1);
+* the impactors: a **tube** of the chain's section (FE: a deformable body; DEM: the
+  tube-tube link) and the pipeline's default **PTFE sphere** of 15.88 mm (FE: an
+  external rigid :class:`granular.fe_dynamics.Striker` whose force follows the 3D Hertz
+  law of a sphere on the tube's side, spread uniformly over the tube's length and over
+  a patch of the section; DEM: that Hertz law in series with the tube's half ring
+  compression from the calibration, ``ch4_hc.impactor_law``). Left out by the FE
+  sphere route: the sphere's own deformation beyond Hertz and its waves, and the 3D
+  localisation of its load on one point of the tube's length (plane strain spreads it
+  over the whole length), the same as the DEM route leaves out;
+* the routes: ``fe`` (:func:`granular.fe_dynamics.ch4.hc_chain`, plane strain,
+  total-Lagrangian, every body meshed) and the DEM chain of ``ch4_hc``
+  (:func:`granular.studies.ch4_hc.chain_scene`) on the calibration as tabulated
+  (``tabulated``) and as its fitted power law (``power``).
+
+Measures (SPEC sec. 0), on the particle force ``(F_left + F_right) / 2`` of tube 1 and
+of tube ``probe``, each route's records low-passed by the same filter (4th-order
+Butterworth at ``lowpass`` Hz, forward and backward; 20 kHz keeps the tubes'
+ovalisation mode, 3.4-3.6 kHz, docs/fe_dynamics.md): the low-passed peaks F_1, F_N,
+their ratio F_N / F_1, the arrival time at tube N (its low-passed force first reaching
+``arrival_fraction`` of its peak) and the raw peaks (FE raw peaks carry the rings' wall
+slaps and are mesh-converged only to about 10-20 %, benchmarks/fe_dynamics_mesh.md).
+Model error ``(DEM - FE) / FE`` per quantity, and each route's CPU time (marked
+``nondeterministic``: a measurement of the machine, not gated).
+
+With a short chain the wall is next to tube N, so F_N / F_1 is not the text's mu(16)
+(sec. 4.1.3.1); the full set (``set: full``) runs the text's 20 tubes at its four
+speeds and reports mu(16).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+
+import numpy as np
+import xarray as xr
+
+from granular.base.errors import SceneError
+from granular.base.materials import Material, load_materials
+from granular.fe_dynamics.ch4 import hc_chain, lowpass, sphere_striker
+from granular.io.dataset import study_attrs
+from granular.numerics.integrate import run
+from granular.scene import build_scene
+from granular.studies import ch4_hc
+from granular.studies.common import integer
+
+__all__ = ["check_config", "chain", "measures", "IMPACTORS", "ROUTES", "QUANTITIES"]
+
+IMPACTORS = ("tube", "sphere")
+#: the FE first, then the DEM routes (the calibration's two forms, ch4_hc.FORMS)
+ROUTES = ("fe",) + tuple(ch4_hc.FORMS)
+#: the reported quantities: (variable, units, long name)
+QUANTITIES = (
+    ("f1_lp", "N", "peak particle force of tube 1, low-passed"),
+    ("fn_lp", "N", "peak particle force of tube N, low-passed"),
+    ("ratio_lp", "1", "F_N / F_1, low-passed peaks"),
+    ("t_arrival", "s", "arrival time at tube N (low-passed force first at the fraction "
+                       "arrival_fraction of its peak)"),
+    ("f1_raw", "N", "peak particle force of tube 1, raw records"),
+    ("fn_raw", "N", "peak particle force of tube N, raw records"),
+    ("ratio_raw", "1", "F_N / F_1, raw peaks"),
+)
+#: a measurement of the machine, left out of the regression gate
+TIMING = {"nondeterministic": "timing"}
+
+
+def check_config(cfg: dict, materials: dict | None = None, config: dict | None = None
+                 ) -> None:
+    """``set`` names one of ``sets``; each set's ``probe`` lies in its chain and its
+    cases' velocities are distinct; the materials exist."""
+    sets = cfg.get("sets") or {}
+    name = cfg.get("set")
+    if name not in sets:
+        raise SceneError("set", f"must be one of {sorted(sets)}, got {name!r}")
+    for sname, s in sets.items():
+        count = integer(s.get("count"), f"sets.{sname}.count")
+        probe = integer(s.get("probe"), f"sets.{sname}.probe")
+        if not 2 <= probe <= count:
+            raise SceneError(f"sets.{sname}.probe", f"must be in [2, count = {count}], got "
+                                                    f"{probe}")
+        vs = [float(c["velocity"]) for c in s.get("cases", [])]
+        if len(set(vs)) != len(vs):
+            raise SceneError(f"sets.{sname}.cases", f"velocities must differ, got {vs}")
+    table = materials or load_materials()
+    sc = cfg.get("chain") or {}
+    for key, mat in (("chain.material", sc.get("material")),
+                     ("chain.sphere.material", (sc.get("sphere") or {}).get("material"))):
+        if mat not in table:
+            raise SceneError(key, f"unknown material {mat!r}")
+
+
+def measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
+             fraction: float) -> dict[str, float]:
+    """The reported quantities of one run.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n_rec,)
+        Uniform record times [s].
+    contact_force : ndarray, shape (n_rec, N + 1)
+        Contact forces [N]: impactor-1, 1-2, ..., N-wall.
+    probe : int
+        The tube N of the measures (1-based).
+    fc : float
+        Low-pass cut-off [Hz].
+    fraction : float
+        Arrival: the low-passed force of tube N first at this fraction of its peak.
+
+    Returns
+    -------
+    dict
+        ``{name: value}`` for every name of :data:`QUANTITIES` [N, 1, s].
+    """
+    pf = 0.5 * (contact_force[:, :-1] + contact_force[:, 1:])
+    lp = lowpass(t, pf, fc)
+    j = probe - 1
+    f1, fn = float(lp[:, 0].max()), float(lp[:, j].max())
+    r1, rn = float(pf[:, 0].max()), float(pf[:, j].max())
+    k = int(np.argmax(lp[:, j] >= fraction * fn))
+    # the crossing interpolated between records (the record interval is 0.5 us)
+    t_arr = float(t[k]) if k == 0 else float(np.interp(
+        fraction * fn, [lp[k - 1, j], lp[k, j]], [t[k - 1], t[k]]))
+    return {"f1_lp": f1, "fn_lp": fn, "ratio_lp": fn / f1, "t_arrival": t_arr,
+            "f1_raw": r1, "fn_raw": rn, "ratio_raw": rn / r1}
+
+
+def _chain_block(sc: dict, impactor: str) -> dict:
+    """The ch4_hc ``chain`` block of one impactor (ch4_hc.chain_scene reads it)."""
+    imp = {"shape": "tube"} if impactor == "tube" else {
+        "shape": "sphere", "material": sc["sphere"]["material"],
+        "diameter": float(sc["sphere"]["diameter"]), "hertz": sc["sphere"]["hertz"],
+        "ring": True}
+    return {"material": sc["material"], "a": float(sc["a"]), "length": float(sc["length"]),
+            "record_interval": float(sc["record_interval"]), "impactor": imp}
+
+
+def _fe(sc: dict, mat: Material, table: dict[str, Material], count: int, v: float,
+        n_through: int, duration: float, impactor: str, mass: float):
+    striker = None
+    if impactor == "sphere":
+        s = sc["sphere"]
+        striker = sphere_striker(table[s["material"]], float(s["diameter"]), mat,
+                                 0.5 * float(sc["a"]), mass, v, s["hertz"],
+                                 patch=float(s["patch"]))
+    m = sc["mesh"]
+    return hc_chain(n=count, velocity=v, r_over_t=float(sc["r_over_t"]),
+                    mass_ratio=float(sc["mass_ratio"]), material=mat, a=float(sc["a"]),
+                    length=float(sc["length"]), duration=duration,
+                    h_contact=float(m["h_contact"]), grading=float(m["grading"]),
+                    n_through=int(n_through), lowpass=float(sc["lowpass"]),
+                    record_interval=float(sc["record_interval"]), striker=striker)
+
+
+def _warm_up(sc: dict, mat: Material, cal: xr.Dataset, table: dict[str, Material]) -> None:
+    """One tiny run of each solver, untimed, so that no route's CPU time holds numba's
+    compilation or loading of its cache."""
+    hc_chain(n=1, velocity=1.0, r_over_t=float(sc["r_over_t"]), material=mat,
+             a=float(sc["a"]), length=float(sc["length"]), duration=4e-6, h_contact=1e-3,
+             grading=0.6, n_through=1, lowpass=2e5, record_interval=2e-7)
+    raw, _ = ch4_hc.chain_scene(cal, _chain_block(sc, "tube"), mat, float(sc["r_over_t"]),
+                                2, 1.0, 1.0, ch4_hc.FORMS[0], 2e-5, materials=table)
+    s = build_scene(raw, table)
+    run(s.system, s.duration, s.record, s.numerics)
+
+
+def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
+          ) -> xr.Dataset:
+    """FE against the DEM routes on the reduced (or the full) Chapter 4.1 scene.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``{chain, count, probe, duration, cases: [{velocity, n_through}], set}``
+        (config/fe_dynamics.yaml: the chain block with the chosen set merged in).
+    materials : dict, optional
+        Material table.
+    inputs : sequence of str
+        The tube calibration dataset (results/contact_laws/tubes_al6061.nc).
+
+    Returns
+    -------
+    xarray.Dataset
+        Dimensions ``velocity`` (the cases), ``impactor`` (:data:`IMPACTORS`),
+        ``route`` (:data:`ROUTES`), ``dem_route`` (the DEM routes).
+    """
+    if not inputs:
+        raise SceneError("fe_dynamics", "needs the tube calibration dataset "
+                                        "(results/contact_laws/tubes_al6061.nc)")
+    with xr.open_dataset(inputs[0]) as f:
+        cal = f.load()
+    table = materials or load_materials()
+    sc = cfg["chain"]
+    mat = table[sc["material"]]
+    count, probe = int(cfg["count"]), int(cfg["probe"])
+    duration = float(cfg["duration"])
+    fc, frac = float(sc["lowpass"]), float(sc["arrival_fraction"])
+    cases = cfg["cases"]
+    nv, ni, nr = len(cases), len(IMPACTORS), len(ROUTES)
+    q = {name: np.full((nv, ni, nr), np.nan) for name, _, _ in QUANTITIES}
+    cpu = np.full((nv, ni, nr), np.nan)
+    fe_vars = {k: np.full((nv, ni), np.nan) for k in (
+        "dt", "steps", "elements", "energy_error", "transit_time_min", "stability_safety",
+        "ns_per_element_step", "patch")}
+    series = np.full((nv, ni, nr, 0, count), np.nan)
+    dem_results, hashes = [], []
+    _warm_up(sc, mat, cal, table)
+    for iv, case in enumerate(cases):
+        v = float(case["velocity"])
+        for ii, imp in enumerate(IMPACTORS):
+            block = _chain_block(sc, imp)
+            for ir, route in enumerate(ROUTES):
+                t0 = time.process_time()
+                if route == "fe":
+                    # the impactor's mass is the DEM chain's (M/m times the tube's)
+                    _, m = ch4_hc.chain_scene(cal, block, mat, float(sc["r_over_t"]), count,
+                                              v, float(sc["mass_ratio"]), ch4_hc.FORMS[0],
+                                              duration, materials=table)
+                    res = _fe(sc, mat, table, count, v, int(case["n_through"]), duration,
+                              imp, float(sc["mass_ratio"]) * m)
+                    tt, F = res.t, res.contact_force
+                    info = res.info
+                    for k in ("dt", "steps", "elements", "energy_error",
+                              "ns_per_element_step"):
+                        fe_vars[k][iv, ii] = float(info[k])
+                    fe_vars["transit_time_min"][iv, ii] = float(info["transit_time_min"])
+                    fe_vars["stability_safety"][iv, ii] = float(info["safety"])
+                    fe_vars["patch"][iv, ii] = (float(sc["sphere"]["patch"])
+                                                if imp == "sphere" else np.nan)
+                    hashes.append(hashlib.sha256(json.dumps(
+                        {"fe": info, "case": case}, sort_keys=True, default=str
+                    ).encode()).hexdigest())
+                else:
+                    raw, _m = ch4_hc.chain_scene(cal, block, mat, float(sc["r_over_t"]),
+                                                 count, v, float(sc["mass_ratio"]), route,
+                                                 duration, materials=table)
+                    s = build_scene(raw, table)
+                    r = run(s.system, s.duration, s.record, s.numerics)
+                    dem_results.append(r)
+                    hashes.append(s.hash)
+                    tt, F = r.time, r.contact_force[:, :count + 1]
+                cpu[iv, ii, ir] = time.process_time() - t0
+                for name, val in measures(tt, F, probe, fc, frac).items():
+                    q[name][iv, ii, ir] = val
+                # the low-passed particle forces on a common time grid (the routes'
+                # records share the interval; the shorter record sets the length)
+                pf = 0.5 * (F[:, :-1] + F[:, 1:])
+                lp = lowpass(tt, pf, fc)
+                if series.shape[3] == 0:
+                    series = np.full((nv, ni, nr, tt.size, count), np.nan)
+                    t_series = tt
+                n = min(tt.size, series.shape[3])
+                series[iv, ii, ir, :n] = lp[:n]
+    return _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs)
+
+
+def _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
+             ) -> xr.Dataset:
+    sc = cfg["chain"]
+    fc = float(sc["lowpass"])
+    vel = [float(c["velocity"]) for c in cfg["cases"]]
+    coords = {
+        "velocity": ("velocity", vel, {"units": "m s-1", "long_name": "impact velocity"}),
+        "impactor": ("impactor", list(IMPACTORS), {"units": "1", "long_name": "impactor: a "
+                     "tube of the chain's section, or the PTFE sphere"}),
+        "route": ("route", list(ROUTES), {"units": "1", "long_name": "model: fe (plane-strain "
+                  "FE of every body) or a point-mass route on the static calibration "
+                  "(tabulated curve, fitted power law)"}),
+        "dem_route": ("dem_route", list(ROUTES[1:]), {"units": "1", "long_name":
+                      "point-mass route on the static calibration"}),
+        "n_through": ("velocity", [int(c["n_through"]) for c in cfg["cases"]],
+                      {"units": "1", "long_name": "FE elements through the tube wall"}),
+        "time": ("time", t_series, {"units": "s", "long_name": "time since impact"}),
+        "particle": ("particle", np.arange(1, int(cfg["count"]) + 1),
+                     {"units": "1", "long_name": "tube number from the impactor"}),
+    }
+    data = {}
+    for name, units, long_name in QUANTITIES:
+        lname = long_name.replace("low-passed", f"low-passed at {fc:g} Hz")
+        data[name] = (("velocity", "impactor", "route"), q[name],
+                      {"units": units, "long_name": lname})
+        fe = q[name][:, :, :1]
+        data[f"err_{name}"] = (("velocity", "impactor", "dem_route"),
+                               (q[name][:, :, 1:] - fe) / fe,
+                               {"units": "1", "long_name": f"model error (DEM - FE) / FE of: "
+                                                          f"{lname}"})
+    data["cpu_time"] = (("velocity", "impactor", "route"), cpu,
+                        {"units": "s", "long_name": "CPU time of the run (process time; FE: "
+                                                    "mesh, assembly and run)", **TIMING})
+    fe_meta = {
+        "dt": ("s", "FE time step (stable step x safety)"),
+        "steps": ("1", "FE steps"),
+        "elements": ("1", "FE elements (six-node triangles) of the chain"),
+        "energy_error": ("1", "FE energy balance error max |E(t) - E(0)| / E(0)"),
+        "transit_time_min": ("s", "smallest element's dilatational transit time"),
+        "stability_safety": ("1", "FE step over the element-frequency stable bound"),
+        "patch": ("m", "half-width of the sphere striker's loaded patch"),
+    }
+    for k, (units, long_name) in fe_meta.items():
+        data[f"fe_{k}"] = (("velocity", "impactor"), fe_vars[k],
+                           {"units": units, "long_name": long_name})
+    data["fe_ns_per_element_step"] = (("velocity", "impactor"),
+                                      fe_vars["ns_per_element_step"],
+                                      {"units": "ns", "long_name": "FE wall time per element "
+                                                                   "and step", **TIMING})
+    data["force_lp"] = (("velocity", "impactor", "route", "time", "particle"), series,
+                        {"units": "N", "long_name": f"particle force low-passed at {fc:g} Hz"})
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update(study_attrs(dem_results, hashes, "fe_dynamics chain"))
+    fe_err = float(np.nanmax(fe_vars["energy_error"]))
+    ds.attrs.update({
+        "set": str(cfg.get("set", "")), "count": int(cfg["count"]),
+        "probe": int(cfg["probe"]), "duration": float(cfg["duration"]),
+        "r_over_t": float(sc["r_over_t"]), "mass_ratio": float(sc["mass_ratio"]),
+        "lowpass": fc, "arrival_fraction": float(sc["arrival_fraction"]),
+        "h_contact": float(sc["mesh"]["h_contact"]), "grading": float(sc["mesh"]["grading"]),
+        "calibration": str(inputs[0]),
+        "sphere": ch4_hc.impactor_label(_chain_block(sc, "sphere")["impactor"]),
+        "dem_energy_error": float(ds.attrs["energy_error"]),
+        "fe_energy_error_max": fe_err,
+        # the FE runs are refused above Options.energy_tolerance (hc_chain's default)
+        "fe_energy_tolerance": 1e-4,
+        "energy_error": max(fe_err, float(ds.attrs["energy_error"])),
+        "model": "FE: plane-strain six-node triangles, total Lagrangian, explicit central "
+                 "differences, smoothed-penalty contact (granular.fe_dynamics); DEM: point "
+                 "masses on the static plane-strain calibration (ch4_hc)",
+    })
+    return ds

@@ -1,0 +1,23 @@
+# Issue 22, phase 2: the elastodynamic FE model (granular.fe_dynamics) against the
+# pipeline's point-mass routes on Chapter 4.1's tube chain (Zhang sec. 4.1.1.2). One
+# study (FE, and the DEM chain of ch4_hc on the tube calibration as tabulated and as
+# its power fit, each struck by a tube and by the PTFE sphere), one figure (model error
+# against CPU time) and one table, in the report beside the work-precision study.
+# `fe_dynamics.set` picks the chain and cases (config/fe_dynamics.yaml): the reduced set
+# by default, `--config 'fe_dynamics={set: full}'` the text's 20 tubes at four speeds.
+from granular.studies import fe_dynamics as _fe
+
+check_target("fe_dynamics", _fe)
+
+_FE = config["fe_dynamics"]
+# the study sees the chosen set only: editing the other set reruns nothing
+_FE_CFG = {"set": _FE["set"], "chain": _FE["chain"], **_FE["sets"][_FE["set"]]}
+
+target(
+    "fe_dynamics",
+    title="FE dynamics",
+    studies={"chain": Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"])},
+    figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
+                                   subcategory="FE against DEM")},
+    tables={"model_error": Table(["chain"], func="model_error_table")},
+)

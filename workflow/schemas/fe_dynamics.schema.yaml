@@ -1,0 +1,63 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >-
+  FE-vs-DEM section (config/fe_dynamics.yaml). Cross-field rules (the set exists, the
+  probe lies in its chain, distinct velocities, known materials) are checked by
+  granular.studies.fe_dynamics.check_config.
+type: object
+definitions:
+  set:
+    type: object
+    properties:
+      count: {type: integer, minimum: 2, maximum: 60}
+      probe: {type: integer, minimum: 2, maximum: 60}
+      duration: {type: number, exclusiveMinimum: 0, maximum: 0.02}
+      cases:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          properties:
+            velocity: {type: number, exclusiveMinimum: 0, maximum: 19.8}
+            n_through: {type: integer, minimum: 1, maximum: 6}
+          required: [velocity, n_through]
+          additionalProperties: false
+    required: [count, probe, duration, cases]
+    additionalProperties: false
+properties:
+  set: {type: string}
+  chain:
+    type: object
+    properties:
+      material: {type: string}
+      a: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      length: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      r_over_t: {type: number, minimum: 1.5, maximum: 100}
+      mass_ratio: {type: number, exclusiveMinimum: 0, maximum: 100}
+      lowpass: {type: number, exclusiveMinimum: 0}
+      arrival_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      record_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}
+      sphere:
+        type: object
+        properties:
+          material: {type: string}
+          diameter: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          hertz: {enum: [equivalent, elliptical]}
+          patch: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.01}
+        required: [material, diameter, hertz, patch]
+        additionalProperties: false
+      mesh:
+        type: object
+        properties:
+          h_contact: {type: number, exclusiveMinimum: 0, maximum: 0.005}
+          grading: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        required: [h_contact, grading]
+        additionalProperties: false
+    required: [material, a, length, r_over_t, mass_ratio, lowpass, arrival_fraction,
+               record_interval, sphere, mesh]
+    additionalProperties: false
+  sets:
+    type: object
+    additionalProperties: {$ref: "#/definitions/set"}
+    minProperties: 1
+required: [set, chain, sets]
+additionalProperties: false
