@@ -16,13 +16,13 @@ fe_dynamics:
     r_over_t: 20            # the baseline, sec. 4.1.3.1
     mass_ratio: 1
     lowpass: 2.0e+4         # Hz: keeps the ovalisation mode (3.4-3.6 kHz)
-    arrival_fraction: 0.5   # arrival: tube N's low-passed force first at half its peak
+    arrival_fraction: 0.5   # arrival: the impulse beyond tube N at half of M v
     record_interval: 5.0e-7 # s
     # the pipeline's default Ch. 4.1 impactor (config/ch4_hc.yaml chain.impactor); in
     # FE an external striker on the local Hertz law, spread over a patch of the first
-    # tube's section of this half-width (the Hertz contact radius at 10 m/s; at least
-    # one contact segment of the coarsest mesh)
-    sphere: {material: ptfe_ch4, diameter: 0.01588, hertz: equivalent, patch: 4.1e-4}
+    # tube's section: the Hertz contact radius of the impact (1.2 mm at 10 m/s), at
+    # least patch_min (one contact segment of the coarsest mesh; 0.19 mm at 0.1 m/s)
+    sphere: {material: ptfe_ch4, diameter: 0.01588, hertz: equivalent, patch_min: 4.1e-4}
     mesh: {h_contact: 4.0e-4, grading: 0.5}
   sets:
     reduced:
@@ -34,6 +34,9 @@ fe_dynamics:
       cases:
         - {velocity: 0.1, n_through: 1}
         - {velocity: 10.0, n_through: 2}
+      # the ingredient switches (study `switches`) cost about 2.5 min of CPU here: not
+      # in the default build (benchmarks/fe_dynamics_switches.md has them measured)
+      switches: []
     full:
       count: 20
       probe: 16             # the text's mu(16), sec. 4.1.3.1
@@ -43,3 +46,4 @@ fe_dynamics:
         - {velocity: 0.5, n_through: 2}
         - {velocity: 1.0, n_through: 2}
         - {velocity: 10.0, n_through: 2}
+      switches: [small_strain, guide_19.10mm, guide_19.50mm, bulk_viscosity]

@@ -28,6 +28,8 @@ NUMERICS_SCENES = list(yaml.safe_load((REPO / "config" / "numerics.yaml").read_t
 STUDY_RULES = {"ch1_study": 3, "ch2_study": 9, "ch3_study": 3, "ch4_kirigami_study": 6,
                # numerics: one job per scene and the speed-up against chain length
                "ch4_hc_study": 9, "numerics_study": len(NUMERICS_SCENES) + 1,
+               # FE against the point-mass routes: one study (its DEM routes run the kernel)
+               "fe_dynamics_study": 1,
                # Chapter 5's CI maps: 15 in one job each, one in two chunks; 3 studies
                "ch5_study": 18, "ch5_chunk": 2}
 

@@ -125,7 +125,7 @@ def test_figure_kinds_match_the_inventory(report):
              for e in rp.inventory_entries((REPO / "INVENTORY.md").read_text())}
     checked = []
     for p, r in browser.report_results(report).items():
-        if "/figures/" not in p or "/figures/numerics/" in p:
+        if "/figures/" not in p or "/figures/numerics/" in p or "/figures/fe_dynamics/" in p:
             continue
         m = re.fullmatch(r"fig(\d+)([a-z]*)", Path(p).stem)
         if not m:
@@ -141,7 +141,8 @@ def test_captions_name_kind_and_model(report):
     results = browser.report_results(report)
     # the dissertation's figures (chapters and contact laws)
     figs = {p: r for p, r in results.items()
-            if "/figures/" in p and "/figures/numerics/" not in p}
+            if "/figures/" in p and "/figures/numerics/" not in p
+            and "/figures/fe_dynamics/" not in p}
     assert len(figs) == 55
     # the numerics study's figures, not the dissertation's: one work-precision figure
     # per scene, and the speed-up against chain length
@@ -152,6 +153,13 @@ def test_captions_name_kind_and_model(report):
     for p, r in num.items():
         assert r["labels"]["kind"] == "numerics", p
         assert "work-precision" in r["caption"] and "DEM model" in r["caption"], p
+    # the FE-vs-DEM figure (issue 22), not the dissertation's: beside the numerics
+    fe = {p: r for p, r in results.items() if "/figures/fe_dynamics/" in p}
+    assert set(fe) == {"results/figures/fe_dynamics/model_error.png"}, sorted(fe)
+    for p, r in fe.items():
+        assert r["labels"]["kind"] == "numerics", p
+        assert "plane-strain elastodynamic FE" in r["caption"], p
+        assert "point masses on the static plane-strain calibration" in r["caption"], p
     for p, r in figs.items():
         cap = r["caption"]
         assert re.search(r"kind (R\*?|S)\b", cap), (p, cap[:200])

@@ -13,11 +13,18 @@ _FE = config["fe_dynamics"]
 # the study sees the chosen set only: editing the other set reruns nothing
 _FE_CFG = {"set": _FE["set"], "chain": _FE["chain"], **_FE["sets"][_FE["set"]]}
 
+# the ingredient switches (large rotations, guides, bulk viscosity) where the set names
+# any: the full set; the reduced one leaves them out for its CPU budget
+_SWITCHES = bool(_FE_CFG["switches"])
+
 target(
     "fe_dynamics",
     title="FE dynamics",
-    studies={"chain": Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"])},
+    studies={"chain": Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"]),
+             **({"switches": Study(_FE_CFG, inputs=["chain"])} if _SWITCHES else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                    subcategory="FE against DEM")},
-    tables={"model_error": Table(["chain"], func="model_error_table")},
+    tables={"model_error": Table(["chain"], func="model_error_table"),
+            **({"switches": Table(["switches"], func="switches_table")} if _SWITCHES
+               else {})},
 )

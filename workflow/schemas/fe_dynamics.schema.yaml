@@ -21,7 +21,11 @@ definitions:
             n_through: {type: integer, minimum: 1, maximum: 6}
           required: [velocity, n_through]
           additionalProperties: false
-    required: [count, probe, duration, cases]
+      switches:
+        type: array
+        uniqueItems: true
+        items: {enum: [small_strain, guide_19.10mm, guide_19.50mm, bulk_viscosity]}
+    required: [count, probe, duration, cases, switches]
     additionalProperties: false
 properties:
   set: {type: string}
@@ -42,8 +46,8 @@ properties:
           material: {type: string}
           diameter: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           hertz: {enum: [equivalent, elliptical]}
-          patch: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.01}
-        required: [material, diameter, hertz, patch]
+          patch_min: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.01}
+        required: [material, diameter, hertz, patch_min]
         additionalProperties: false
       mesh:
         type: object

@@ -207,7 +207,8 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
                 "tube_mass": ch.body_mass(len(bodies) - 1),
                 "impactor_mass": striker.mass if striker is not None else ch.body_mass(0),
                 "safety": o.safety, "transit_time_min": ch.transit,
-                "impactor": "striker" if striker is not None else "tube"}
+                "impactor": "striker" if striker is not None else "tube",
+                "striker_patch": striker.patch if striker is not None else None}
     else:
         t, F, info = _point_masses(n, velocity, r_over_t, mass_ratio, material, a, length,
                                    dur, record_interval)

@@ -16,11 +16,11 @@ import xarray as xr
 
 from granular.figures.plotting import plt, save, write_table
 
-__all__ = ["model_error", "model_error_table"]
+__all__ = ["model_error", "model_error_table", "switches_table"]
 
 #: the panels of the figure: (variable, label)
 PANELS = (("f1_lp", r"peak $F_1$ (low-passed)"), ("fn_lp", r"peak $F_N$ (low-passed)"),
-          ("ratio_lp", r"$F_N/F_1$ (low-passed)"), ("t_arrival", "arrival time at tube N"))
+          ("ratio_lp", r"$F_N/F_1$ (low-passed)"), ("t_arrival", "arrival time beyond tube N"))
 ROUTE_LABELS = {"fe": "FE (plane strain)", "tabulated": "point masses, tabulated calibration",
                 "power": "point masses, power-law fit"}
 IMPACTOR_LABELS = {"tube": "tube impactor", "sphere": "PTFE sphere impactor"}
@@ -47,8 +47,9 @@ def model_error(ds: xr.Dataset, stem: str | Path) -> list[Path]:
         for iv, v in enumerate(vel):
             for imp in ds.impactor.values.astype(str):
                 c = colours[iv]
+                # the FE reference: at zero, its velocity's colour as a thick edge
                 ax.plot(float(cpu.sel(velocity=v, impactor=imp, route="fe")), 0.0,
-                        marker=MARKERS[imp], ms=8, mfc="none", mec="k", ls="none")
+                        marker=MARKERS[imp], ms=10, mfc="none", mec=c, mew=2.2, ls="none")
                 for route in ds.dem_route.values.astype(str):
                     e = 100 * float(ds[f"err_{name}"].sel(velocity=v, impactor=imp,
                                                           dem_route=route))
@@ -69,8 +70,8 @@ def model_error(ds: xr.Dataset, stem: str | Path) -> list[Path]:
     h += [plt.Line2D([], [], color="0.3", marker="o", ls="none", label="tabulated (filled)"),
           plt.Line2D([], [], color="0.3", marker="o", mfc="none", ls="none",
                      label="power law (open)"),
-          plt.Line2D([], [], color="k", marker="o", mfc="none", ls="none",
-                     label="FE reference (black, at 0)")]
+          plt.Line2D([], [], color="0.3", marker="o", ms=10, mfc="none", mew=2.2, ls="none",
+                     label="FE reference (at 0)")]
     fig.legend(handles=h, loc="lower center", ncol=4, frameon=False, fontsize="small")
     fig.suptitle(f"Point masses against plane-strain FE, {int(ds.attrs['count'])} tubes "
                  f"R/t = {ds.attrs['r_over_t']:g}, M/m = {ds.attrs['mass_ratio']:g}, "
@@ -102,9 +103,10 @@ def model_error_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
                 row["FE energy error"] = float(ds.fe_energy_error.sel(**sel)) if fe else np.nan
                 rows.append(row)
     df = pd.DataFrame(rows).rename(columns={"t_arrival": "t_arrival (us)"})
-    note = (f"Forces in N, arrival in us (tube N's force low-passed at "
-            f"{ds.attrs['lowpass'] / 1e3:g} kHz first at {ds.attrs['arrival_fraction']:g} of "
-            f"its peak); err: (DEM - FE) / FE. FE: plane-strain six-node triangles of every "
+    note = (f"Forces in N (LP: low-passed at {ds.attrs['lowpass'] / 1e3:g} kHz), arrival in "
+            f"us (the impulse through the contact beyond tube N first at "
+            f"{ds.attrs['arrival_fraction']:g} of the impactor's momentum); "
+            f"err: (DEM - FE) / FE. FE: plane-strain six-node triangles of every "
             f"body (granular.fe_dynamics), energy balance refused above "
             f"{ds.attrs['fe_energy_tolerance']:g}; DEM: point masses on the static "
             f"calibration ({ds.attrs['calibration']}). Chain: {int(ds.attrs['count'])} "
@@ -113,3 +115,31 @@ def model_error_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
             "are mesh-converged to about 10-20 % only (benchmarks/fe_dynamics_mesh.md). "
             "CPU times are this machine's.")
     return write_table(df, stem, note, floatfmt=".4g")
+
+
+def switches_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
+    """Table: per velocity and variant (the FE base run, one ingredient switched, ring
+    dynamics off, the sphere impactor) the low-passed measures, their change against
+    the base run, and the ratio's change between the lowest and highest velocity."""
+    rows = []
+    for v in ds.velocity.values:
+        for w in ds.variant.values.astype(str):
+            x = ds.sel(velocity=v, variant=w)
+            rows.append({"v (m/s)": float(v), "variant": w,
+                         "F_1 LP (N)": float(x.f1_lp), "F_N LP (N)": float(x.fn_lp),
+                         "F_N/F_1 LP": float(x.ratio_lp),
+                         "t_arrival (us)": 1e6 * float(x.t_arrival),
+                         "d F_1": float(x.change_f1_lp), "d F_N": float(x.change_fn_lp),
+                         "d ratio": float(x.change_ratio_lp),
+                         "d t_arrival": float(x.change_t_arrival),
+                         "ratio(v_max)/ratio(v_min)": float(
+                             ds.ratio_velocity_change.sel(variant=w)),
+                         "FE energy error": float(x.fe_energy_error),
+                         "CPU (s)": float(x.cpu_time)})
+    note = ("d: relative change against the FE base run (tube impactor, large rotations, "
+            "no guide, no bulk viscosity). point_masses: ring dynamics off (the point "
+            "masses on the tabulated static calibration); sphere_impactor: the PTFE "
+            "sphere as an FE striker on the Hertz law. The last ratio column is the "
+            "velocity dependence of F_N/F_1 under each variant. CPU times are this "
+            "machine's.")
+    return write_table(pd.DataFrame(rows), stem, note, floatfmt=".4g")

@@ -13,11 +13,14 @@ against the FE on the same measures:
   tube-tube link) and the pipeline's default **PTFE sphere** of 15.88 mm (FE: an
   external rigid :class:`granular.fe_dynamics.Striker` whose force follows the 3D Hertz
   law of a sphere on the tube's side, spread uniformly over the tube's length and over
-  a patch of the section; DEM: that Hertz law in series with the tube's half ring
-  compression from the calibration, ``ch4_hc.impactor_law``). Left out by the FE
-  sphere route: the sphere's own deformation beyond Hertz and its waves, and the 3D
-  localisation of its load on one point of the tube's length (plane strain spreads it
-  over the whole length), the same as the DEM route leaves out;
+  a patch of the section, the Hertz contact radius or at least one contact segment;
+  DEM: that Hertz law in series with the tube's half ring compression from the
+  calibration, ``ch4_hc.impactor_law``). Left out by the FE sphere route: the sphere's
+  own deformation beyond Hertz and its waves, and the 3D localisation of its load on
+  one point of the tube's length (plane strain spreads it over the whole length), the
+  same as the DEM route leaves out; and at 10 m/s the Hertz contact radius (1.1 mm)
+  is over twice the wall (0.48 mm), where a half-space law is itself a stretch, in both
+  routes;
 * the routes: ``fe`` (:func:`granular.fe_dynamics.ch4.hc_chain`, plane strain,
   total-Lagrangian, every body meshed) and the DEM chain of ``ch4_hc``
   (:func:`granular.studies.ch4_hc.chain_scene`) on the calibration as tabulated
@@ -27,8 +30,10 @@ Measures (SPEC sec. 0), on the particle force ``(F_left + F_right) / 2`` of tube
 of tube ``probe``, each route's records low-passed by the same filter (4th-order
 Butterworth at ``lowpass`` Hz, forward and backward; 20 kHz keeps the tubes'
 ovalisation mode, 3.4-3.6 kHz, docs/fe_dynamics.md): the low-passed peaks F_1, F_N,
-their ratio F_N / F_1, the arrival time at tube N (its low-passed force first reaching
-``arrival_fraction`` of its peak) and the raw peaks (FE raw peaks carry the rings' wall
+their ratio F_N / F_1, the arrival time at the far side of tube N (the impulse through
+the contact beyond it first reaching ``arrival_fraction`` of the impactor's momentum
+M v: an integral of the force, so it does not jump between the FE's humps of similar
+height as a threshold of the peak does) and the raw peaks (FE raw peaks carry the rings' wall
 slaps and are mesh-converged only to about 10-20 %, benchmarks/fe_dynamics_mesh.md).
 Model error ``(DEM - FE) / FE`` per quantity, and each route's CPU time (marked
 ``nondeterministic``: a measurement of the machine, not gated).
@@ -43,6 +48,7 @@ from __future__ import annotations
 import hashlib
 import json
 import time
+from dataclasses import replace
 
 import numpy as np
 import xarray as xr
@@ -56,7 +62,8 @@ from granular.scene import build_scene
 from granular.studies import ch4_hc
 from granular.studies.common import integer
 
-__all__ = ["check_config", "chain", "measures", "IMPACTORS", "ROUTES", "QUANTITIES"]
+__all__ = ["check_config", "chain", "fe_run", "measures", "momentum_of", "switches", "IMPACTORS",
+           "QUANTITIES", "ROUTES", "SWITCHES"]
 
 IMPACTORS = ("tube", "sphere")
 #: the FE first, then the DEM routes (the calibration's two forms, ch4_hc.FORMS)
@@ -66,12 +73,21 @@ QUANTITIES = (
     ("f1_lp", "N", "peak particle force of tube 1, low-passed"),
     ("fn_lp", "N", "peak particle force of tube N, low-passed"),
     ("ratio_lp", "1", "F_N / F_1, low-passed peaks"),
-    ("t_arrival", "s", "arrival time at tube N (low-passed force first at the fraction "
-                       "arrival_fraction of its peak)"),
+    ("t_arrival", "s", "arrival time beyond tube N (the impulse through the contact on "
+                       "its far side first at arrival_fraction of the impactor's momentum)"),
     ("f1_raw", "N", "peak particle force of tube 1, raw records"),
     ("fn_raw", "N", "peak particle force of tube N, raw records"),
     ("ratio_raw", "1", "F_N / F_1, raw peaks"),
 )
+#: the FE ingredient switches of :func:`switches`, each against the FE base run (Zhang
+#: sec. 4.1.1.1-4.1.1.2: the experiment's 19.10 mm box around 19.05 mm tubes and its
+#: 19.50 mm guide; ABAQUS/Explicit's default bulk viscosity b1 = 0.06, b2 = 1.2)
+SWITCHES = {
+    "small_strain": {"large_deformation": False},
+    "guide_19.10mm": {"guide": 0.5 * 19.10e-3},
+    "guide_19.50mm": {"guide": 0.5 * 19.50e-3},
+    "bulk_viscosity": {"bulk_viscosity": True},
+}
 #: a measurement of the machine, left out of the regression gate
 TIMING = {"nondeterministic": "timing"}
 
@@ -102,7 +118,7 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
 
 
 def measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
-             fraction: float) -> dict[str, float]:
+             fraction: float, momentum: float) -> dict[str, float]:
     """The reported quantities of one run.
 
     Parameters
@@ -116,24 +132,41 @@ def measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
     fc : float
         Low-pass cut-off [Hz].
     fraction : float
-        Arrival: the low-passed force of tube N first at this fraction of its peak.
+        Arrival: the impulse through the contact beyond tube N first at this fraction of
+        ``momentum``.
+    momentum : float
+        The impactor's momentum M v [N s].
 
     Returns
     -------
     dict
-        ``{name: value}`` for every name of :data:`QUANTITIES` [N, 1, s].
+        ``{name: value}`` for every name of :data:`QUANTITIES` [N, 1, s]; the arrival
+        NaN where the impulse does not reach the fraction within the run.
     """
     pf = 0.5 * (contact_force[:, :-1] + contact_force[:, 1:])
     lp = lowpass(t, pf, fc)
     j = probe - 1
     f1, fn = float(lp[:, 0].max()), float(lp[:, j].max())
     r1, rn = float(pf[:, 0].max()), float(pf[:, j].max())
-    k = int(np.argmax(lp[:, j] >= fraction * fn))
-    # the crossing interpolated between records (the record interval is 0.5 us)
-    t_arr = float(t[k]) if k == 0 else float(np.interp(
-        fraction * fn, [lp[k - 1, j], lp[k, j]], [t[k - 1], t[k]]))
+    # impulse through contact `probe` (tube N to its right neighbour or the wall),
+    # trapezoidal, the crossing interpolated between records
+    f = contact_force[:, probe]
+    imp = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(t))])
+    target = fraction * momentum
+    k = int(np.argmax(imp >= target))
+    t_arr = float("nan") if imp[k] < target else float(t[0]) if k == 0 else float(
+        np.interp(target, [imp[k - 1], imp[k]], [t[k - 1], t[k]]))
     return {"f1_lp": f1, "fn_lp": fn, "ratio_lp": fn / f1, "t_arrival": t_arr,
             "f1_raw": r1, "fn_raw": rn, "ratio_raw": rn / r1}
+
+
+def momentum_of(sc: dict, table: dict[str, Material], v: float) -> float:
+    """The impactor's momentum M v [N s], M = (M/m) m with m the tube's mass (as
+    ``ch4_hc.chain_scene`` sets it)."""
+    mat = table[sc["material"]]
+    R = 0.5 * float(sc["a"])
+    m = mat.rho * np.pi * (R**2 - (R - R / float(sc["r_over_t"])) ** 2) * float(sc["length"])
+    return float(sc["mass_ratio"]) * m * float(v)
 
 
 def _chain_block(sc: dict, impactor: str) -> dict:
@@ -146,21 +179,56 @@ def _chain_block(sc: dict, impactor: str) -> dict:
             "record_interval": float(sc["record_interval"]), "impactor": imp}
 
 
-def _fe(sc: dict, mat: Material, table: dict[str, Material], count: int, v: float,
-        n_through: int, duration: float, impactor: str, mass: float):
+def fe_run(sc: dict, table: dict[str, Material], count: int, v: float, n_through: int,
+           duration: float, impactor: str, mesh: dict | None = None,
+           switch: dict | None = None):
+    """One FE run of the scene (:func:`granular.fe_dynamics.ch4.hc_chain`).
+
+    Parameters
+    ----------
+    sc : dict
+        The ``chain`` block (config/fe_dynamics.yaml).
+    table : dict
+        Material table.
+    count : int
+        Tubes.
+    v : float
+        Impact velocity [m/s].
+    n_through : int
+        Elements through the tube wall.
+    duration : float
+        Simulated time [s].
+    impactor : {"tube", "sphere"}
+    mesh : dict, optional
+        ``{h_contact, grading}`` in place of the block's (the mesh benchmark).
+    switch : dict, optional
+        ``hc_chain`` ingredient switches (:data:`SWITCHES`): ``large_deformation``,
+        ``guide`` [m], ``bulk_viscosity``.
+
+    Returns
+    -------
+    granular.fe_dynamics.ch4.HCRun
+    """
+    mat = table[sc["material"]]
+    R = 0.5 * float(sc["a"])
     striker = None
     if impactor == "sphere":
+        # the impactor's mass is the DEM chain's: M/m times the tube's
         s = sc["sphere"]
-        striker = sphere_striker(table[s["material"]], float(s["diameter"]), mat,
-                                 0.5 * float(sc["a"]), mass, v, s["hertz"],
-                                 patch=float(s["patch"]))
-    m = sc["mesh"]
+        striker = sphere_striker(table[s["material"]], float(s["diameter"]), mat, R,
+                                 momentum_of(sc, table, v) / v, v, s["hertz"])
+        # the load's patch: the Hertz contact radius of the impact (1.2 mm at 10 m/s,
+        # 0.19 mm at 0.1 m/s), but at least one contact segment of the mesh
+        if striker.patch < float(s["patch_min"]):
+            striker = replace(striker, patch=float(s["patch_min"]))
+    msh = mesh or sc["mesh"]
     return hc_chain(n=count, velocity=v, r_over_t=float(sc["r_over_t"]),
                     mass_ratio=float(sc["mass_ratio"]), material=mat, a=float(sc["a"]),
                     length=float(sc["length"]), duration=duration,
-                    h_contact=float(m["h_contact"]), grading=float(m["grading"]),
+                    h_contact=float(msh["h_contact"]), grading=float(msh["grading"]),
                     n_through=int(n_through), lowpass=float(sc["lowpass"]),
-                    record_interval=float(sc["record_interval"]), striker=striker)
+                    record_interval=float(sc["record_interval"]), striker=striker,
+                    **(switch or {}))
 
 
 def _warm_up(sc: dict, mat: Material, cal: xr.Dataset, table: dict[str, Material]) -> None:
@@ -223,12 +291,7 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
             for ir, route in enumerate(ROUTES):
                 t0 = time.process_time()
                 if route == "fe":
-                    # the impactor's mass is the DEM chain's (M/m times the tube's)
-                    _, m = ch4_hc.chain_scene(cal, block, mat, float(sc["r_over_t"]), count,
-                                              v, float(sc["mass_ratio"]), ch4_hc.FORMS[0],
-                                              duration, materials=table)
-                    res = _fe(sc, mat, table, count, v, int(case["n_through"]), duration,
-                              imp, float(sc["mass_ratio"]) * m)
+                    res = fe_run(sc, table, count, v, int(case["n_through"]), duration, imp)
                     tt, F = res.t, res.contact_force
                     info = res.info
                     for k in ("dt", "steps", "elements", "energy_error",
@@ -236,7 +299,7 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                         fe_vars[k][iv, ii] = float(info[k])
                     fe_vars["transit_time_min"][iv, ii] = float(info["transit_time_min"])
                     fe_vars["stability_safety"][iv, ii] = float(info["safety"])
-                    fe_vars["patch"][iv, ii] = (float(sc["sphere"]["patch"])
+                    fe_vars["patch"][iv, ii] = (float(info["striker_patch"])
                                                 if imp == "sphere" else np.nan)
                     hashes.append(hashlib.sha256(json.dumps(
                         {"fe": info, "case": case}, sort_keys=True, default=str
@@ -251,7 +314,8 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                     hashes.append(s.hash)
                     tt, F = r.time, r.contact_force[:, :count + 1]
                 cpu[iv, ii, ir] = time.process_time() - t0
-                for name, val in measures(tt, F, probe, fc, frac).items():
+                for name, val in measures(tt, F, probe, fc, frac,
+                                          momentum_of(sc, table, v)).items():
                     q[name][iv, ii, ir] = val
                 # the low-passed particle forces on a common time grid (the routes'
                 # records share the interval; the shorter record sets the length)
@@ -335,5 +399,103 @@ def _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
         "model": "FE: plane-strain six-node triangles, total Lagrangian, explicit central "
                  "differences, smoothed-penalty contact (granular.fe_dynamics); DEM: point "
                  "masses on the static plane-strain calibration (ch4_hc)",
+    })
+    return ds
+
+
+def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
+             ) -> xr.Dataset:
+    """The FE's ingredients one at a time on the same scene (issue 22): each switch of
+    :data:`SWITCHES` named in ``cfg["switches"]`` against the FE base run, beside the
+    other two ingredients the ``chain`` study (``inputs[0]``) already holds: ring
+    dynamics off (the point masses on the tabulated calibration) and the impactor (the
+    PTFE sphere for the tube). Tube impactor throughout.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dimensions ``velocity`` and ``variant`` (base, the switches, point_masses,
+        sphere_impactor): the quantities of :data:`QUANTITIES`, the FE's energy error and
+        step, ``ratio_velocity_change`` (ratio at the highest over the lowest velocity)
+        and the CPU time.
+    """
+    if not inputs:
+        raise SceneError("fe_dynamics", "needs the chain study's dataset "
+                                        "(results/fe_dynamics/chain.nc)")
+    with xr.open_dataset(inputs[0]) as f:
+        base = f.load()
+    table = materials or load_materials()
+    sc = cfg["chain"]
+    count, probe = int(cfg["count"]), int(cfg["probe"])
+    duration = float(cfg["duration"])
+    fc, frac = float(sc["lowpass"]), float(sc["arrival_fraction"])
+    names = list(cfg["switches"])
+    variants = ["base", *names, "point_masses", "sphere_impactor"]
+    nv, nw = len(cfg["cases"]), len(variants)
+    q = {name: np.full((nv, nw), np.nan) for name, _, _ in QUANTITIES}
+    cpu, eerr, dt = (np.full((nv, nw), np.nan) for _ in range(3))
+    hashes = []
+    for iv, case in enumerate(cfg["cases"]):
+        v = float(case["velocity"])
+        b = base.sel(velocity=v)
+        # the ingredients the chain study ran already
+        for var, route, imp in (("base", "fe", "tube"), ("point_masses", "tabulated", "tube"),
+                                ("sphere_impactor", "fe", "sphere")):
+            iw = variants.index(var)
+            for name, _, _ in QUANTITIES:
+                q[name][iv, iw] = float(b[name].sel(impactor=imp, route=route))
+            cpu[iv, iw] = float(b.cpu_time.sel(impactor=imp, route=route))
+            if route == "fe":
+                eerr[iv, iw] = float(b.fe_energy_error.sel(impactor=imp))
+                dt[iv, iw] = float(b.fe_dt.sel(impactor=imp))
+        for name in names:
+            iw = variants.index(name)
+            t0 = time.process_time()
+            res = fe_run(sc, table, count, v, int(case["n_through"]), duration, "tube",
+                         switch=SWITCHES[name])
+            cpu[iv, iw] = time.process_time() - t0
+            for k, val in measures(res.t, res.contact_force, probe, fc, frac,
+                                   momentum_of(sc, table, v)).items():
+                q[k][iv, iw] = val
+            eerr[iv, iw] = float(res.info["energy_error"])
+            dt[iv, iw] = float(res.info["dt"])
+            hashes.append(hashlib.sha256(json.dumps(
+                {"fe": res.info, "case": case, "switch": name}, sort_keys=True,
+                default=str).encode()).hexdigest())
+    vel = [float(c["velocity"]) for c in cfg["cases"]]
+    coords = {
+        "velocity": ("velocity", vel, {"units": "m s-1", "long_name": "impact velocity"}),
+        "variant": ("variant", variants, {"units": "1", "long_name": "the FE base run, one "
+                    "ingredient switched, ring dynamics off (point masses on the tabulated "
+                    "calibration) or the PTFE sphere impactor"}),
+    }
+    data = {}
+    for name, units, long_name in QUANTITIES:
+        data[name] = (("velocity", "variant"), q[name],
+                      {"units": units,
+                       "long_name": long_name.replace("low-passed", f"low-passed at {fc:g} Hz")})
+        data[f"change_{name}"] = (("velocity", "variant"), q[name] / q[name][:, :1] - 1.0,
+                                  {"units": "1", "long_name": f"relative change against the "
+                                                             f"FE base run of: {long_name}"})
+    data["ratio_velocity_change"] = (
+        ("variant",), q["ratio_lp"][int(np.argmax(vel))] / q["ratio_lp"][int(np.argmin(vel))],
+        {"units": "1", "long_name": "F_N / F_1 (low-passed) at the highest velocity over "
+                                   "the lowest"})
+    data["fe_energy_error"] = (("velocity", "variant"), eerr,
+                               {"units": "1", "long_name": "FE energy balance error (NaN: "
+                                                          "point masses)"})
+    data["fe_dt"] = (("velocity", "variant"), dt, {"units": "s", "long_name": "FE time step"})
+    data["cpu_time"] = (("velocity", "variant"), cpu,
+                        {"units": "s", "long_name": "CPU time of the run", **TIMING})
+    ds = xr.Dataset(data, coords=coords)
+    h = hashlib.sha256(("".join(hashes) + str(base.attrs.get("scene_hash"))).encode())
+    ds.attrs.update({
+        "title": "granular study: fe_dynamics switches", "scene_name": "fe_dynamics switches",
+        "scene_hash": h.hexdigest(), "n_runs": len(hashes),
+        "energy_error": float(np.nanmax(eerr)), "fe_energy_tolerance": 1e-4,
+        "stability_margin": float(base.attrs["stability_margin"]),
+        "count": count, "probe": probe, "set": str(cfg.get("set", "")),
+        "chain_dataset": str(inputs[0]), "Conventions": base.attrs.get("Conventions", ""),
+        "references": base.attrs.get("references", ""),
     })
     return ds

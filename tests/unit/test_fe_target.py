@@ -1,0 +1,149 @@
+"""The fe_dynamics target (issue 22, phase 2): FE against the point-mass routes on
+Chapter 4.1's reduced tube chain (granular.studies.fe_dynamics).
+
+The study runs on its CI configuration (.test/config/fe_dynamics.yaml: 2 tubes, 0.1 m/s,
+one element through the wall) over a calibration of R/t = 20 made here the way the CI
+calibration makes it (.test/config/contact_laws.yaml); about 25 s.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from granular.base.errors import SceneError
+from granular.base.materials import load_materials
+from granular.studies import contact_laws as CL
+from granular.studies import fe_dynamics as FD
+from tests.regression.gate import REPO
+
+CFG = yaml.safe_load((REPO / "config" / "fe_dynamics.yaml").read_text())["fe_dynamics"]
+CI = yaml.safe_load((REPO / ".test" / "config" / "fe_dynamics.yaml").read_text())[
+    "fe_dynamics"]
+CI_CAL = yaml.safe_load((REPO / ".test" / "config" / "contact_laws.yaml").read_text())[
+    "contact_laws"]
+
+
+def _ci_cfg() -> dict:
+    red = {**CFG["sets"]["reduced"], **CI["sets"]["reduced"]}
+    return {"set": "reduced", "chain": CFG["chain"], **red}
+
+
+@pytest.fixture(scope="module")
+def chain_ds(tmp_path_factory):
+    fam = {**CI_CAL["families"]["tubes_al6061"], "mesh": CI_CAL["mesh"], "r_over_t": [20]}
+    path = tmp_path_factory.mktemp("cal") / "tubes_al6061.nc"
+    CL.tubes(fam).to_netcdf(path)
+    return FD.chain(_ci_cfg(), inputs=[str(path)])
+
+
+def test_measures_of_known_pulses():
+    """Gaussian contact pulses (width 60 us) far below the cut-off pass the low-pass
+    unchanged (peaks to 0.1 %), the ratio is the peaks' ratio, and the arrival is the
+    time the impulse beyond tube N reaches the fraction of the momentum: for a Gaussian
+    pulse of total impulse P and a fraction 1/2 of P, its centre (to 0.05 us); NaN
+    where the impulse never gets there."""
+    t = np.arange(0.0, 1e-3, 0.5e-6)
+    w = 60e-6
+
+    def g(t0: float, a: float) -> np.ndarray:
+        return a * np.exp(-0.5 * ((t - t0) / w) ** 2)
+
+    # contacts impactor-1, 1-2, 2-wall
+    F = np.column_stack([g(200e-6, 1.0), g(350e-6, 1.2), g(500e-6, 1.5)])
+    pf = 0.5 * (F[:, :-1] + F[:, 1:])
+    P = 1.5 * w * math.sqrt(2 * math.pi)  # the wall contact's whole impulse
+    m = FD.measures(t, F, 2, 20e3, 0.5, P)
+    assert m["f1_lp"] == pytest.approx(float(pf[:, 0].max()), rel=1e-3)
+    assert m["fn_lp"] == pytest.approx(float(pf[:, 1].max()), rel=1e-3)
+    assert m["ratio_lp"] == pytest.approx(float(pf[:, 1].max() / pf[:, 0].max()), rel=2e-3)
+    assert m["f1_raw"] == pytest.approx(float(pf[:, 0].max()), rel=1e-12)
+    assert m["t_arrival"] == pytest.approx(500e-6, abs=5e-8)
+    # a quarter of P: where the Gaussian's distribution function is 1/4
+    m4 = FD.measures(t, F, 2, 20e3, 0.25, P)
+    assert m4["t_arrival"] == pytest.approx(500e-6 - 0.6744897501960817 * w, abs=5e-8)
+    assert math.isnan(FD.measures(t, F, 2, 20e3, 0.5, 3 * P)["t_arrival"])
+
+
+def test_sphere_striker_is_the_hertz_law():
+    """The FE sphere striker's table is F = K d^1.5 of a sphere on the tube's side with
+    the equivalent radius (granular.laws.contact), reaching three times the rigid-body
+    stopping approach; its patch by default the Hertz contact radius there."""
+    from granular.fe_dynamics.ch4 import sphere_striker
+
+    mats = load_materials()
+    ptfe, al = mats["ptfe_ch4"], mats["al6061_ch4"]
+    rs, R = 0.01588 / 2, 0.01905 / 2
+    st = sphere_striker(ptfe, 2 * rs, al, R, 1.43e-3, 10.0)
+    es = 1.0 / ((1 - ptfe.nu**2) / ptfe.E + (1 - al.nu**2) / al.E)
+    r1 = rs * R / (rs + R)
+    K = 4.0 / 3.0 * es * math.sqrt(math.sqrt(r1 * rs))
+    d, f = np.array(st.approach), np.array(st.force)
+    np.testing.assert_allclose(f[1:], K * d[1:] ** 1.5, rtol=1e-12)
+    d_stop = (1.25 * 1.43e-3 * 100.0 / K) ** 0.4
+    assert d[-1] == pytest.approx(3 * d_stop, rel=1e-12)
+    assert st.patch == pytest.approx(math.sqrt(math.sqrt(r1 * rs) * d_stop), rel=1e-12)
+    # 1.2 mm at 10 m/s: above the config's least patch (one contact segment)
+    assert st.patch == pytest.approx(1.2e-3, rel=0.05)
+
+
+def test_ci_study_numbers_energy_and_model_errors(chain_ds):
+    """The CI study (0.1 m/s, 2 tubes): every FE run passes its energy balance (recorded,
+    below the refusal bound 1e-4) with a step below the smallest element's transit time;
+    the FE low-passed peaks repeat their golden values (from this configuration, to
+    1e-3: the FE is deterministic, the slack is for another CPU) and lie within 1 % of
+    the next finer mesh (two elements through the wall, benchmarks/fe_dynamics_mesh.md:
+    tube 0.9908 / 1.361 N, sphere 0.6466 / 1.250 N); and the point-mass routes miss the
+    rings' dynamics in the band the benchmark measured: with a tube impactor F_1 is
+    30-40 % low (phase 1, 4 tubes: -35 %) and F_N/F_1 15-25 % high."""
+    ds = chain_ds
+    fe = ds.sel(route="fe", velocity=0.1)
+    assert float(ds.fe_energy_error.max()) < 1e-4
+    assert ds.attrs["fe_energy_tolerance"] == 1e-4
+    assert np.all(ds.fe_dt.values < ds.fe_transit_time_min.values)
+    assert np.all(ds.fe_stability_safety.values == 0.8)
+    gold = {"tube": (0.9879, 1.366, 219.0e-6), "sphere": (0.6425, 1.245, 243.5e-6)}
+    finer = {"tube": (0.9908, 1.361), "sphere": (0.6466, 1.250)}
+    for imp, (f1, fn, ta) in gold.items():
+        x = fe.sel(impactor=imp)
+        assert float(x.f1_lp) == pytest.approx(f1, rel=1e-3), imp
+        assert float(x.fn_lp) == pytest.approx(fn, rel=1e-3), imp
+        assert float(x.t_arrival) == pytest.approx(ta, rel=2e-3), imp
+        assert float(x.f1_lp) == pytest.approx(finer[imp][0], rel=0.01), imp
+        assert float(x.fn_lp) == pytest.approx(finer[imp][1], rel=0.01), imp
+    err = ds.sel(velocity=0.1, impactor="tube")
+    for route in ("tabulated", "power"):
+        assert -0.40 < float(err.err_f1_lp.sel(dem_route=route)) < -0.30, route
+        assert 0.15 < float(err.err_ratio_lp.sel(dem_route=route)) < 0.25, route
+    # the error is the stored numbers' own
+    q = ds.f1_lp.sel(velocity=0.1, impactor="sphere")
+    assert float(ds.err_f1_lp.sel(velocity=0.1, impactor="sphere", dem_route="power")) \
+        == pytest.approx(float(q.sel(route="power") / q.sel(route="fe") - 1), rel=1e-12)
+
+
+def test_ci_dataset_is_cf_and_marks_its_timings(chain_ds):
+    """Every variable and coordinate has CF units and long_name; CPU times are marked
+    nondeterministic (left out of the regression gate), the FE's measures are not."""
+    ds = chain_ds
+    for name in list(ds.data_vars) + list(ds.coords):
+        assert ds[name].attrs.get("units") and ds[name].attrs.get("long_name"), name
+    assert ds.cpu_time.attrs["nondeterministic"] == "timing"
+    assert "nondeterministic" not in ds.f1_lp.attrs
+    assert np.all(ds.cpu_time.values > 0)
+    # the FE costs at least 10 times the point masses on this scene (measured: 100-600)
+    assert float(ds.cpu_time.sel(route="fe").min()) > 10 * float(
+        ds.cpu_time.sel(route=["tabulated", "power"]).max())
+
+
+def test_config_checks_name_the_key():
+    cfg = {"set": "nope", "chain": CFG["chain"], "sets": CFG["sets"]}
+    with pytest.raises(SceneError, match="set"):
+        FD.check_config(cfg)
+    bad = {**CFG, "sets": {"reduced": {**CFG["sets"]["reduced"], "probe": 3}}}
+    with pytest.raises(SceneError) as e:
+        FD.check_config(bad)
+    assert e.value.key == "sets.reduced.probe"
+    FD.check_config(CFG)  # the shipped config passes
