@@ -393,9 +393,10 @@ def _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
         "sphere": ch4_hc.impactor_label(_chain_block(sc, "sphere")["impactor"]),
         "dem_energy_error": float(ds.attrs["energy_error"]),
         "fe_energy_error_max": fe_err,
-        # the FE runs are refused above Options.energy_tolerance (hc_chain's default)
+        # the FE runs are refused above Options.energy_tolerance (hc_chain's default);
+        # energy_error stays the DEM runs' (the report's numerics page bounds it by the
+        # kernel's 1e-6)
         "fe_energy_tolerance": 1e-4,
-        "energy_error": max(fe_err, float(ds.attrs["energy_error"])),
         "model": "FE: plane-strain six-node triangles, total Lagrangian, explicit central "
                  "differences, smoothed-penalty contact (granular.fe_dynamics); DEM: point "
                  "masses on the static plane-strain calibration (ch4_hc)",
@@ -492,8 +493,8 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     ds.attrs.update({
         "title": "granular study: fe_dynamics switches", "scene_name": "fe_dynamics switches",
         "scene_hash": h.hexdigest(), "n_runs": len(hashes),
-        "energy_error": float(np.nanmax(eerr)), "fe_energy_tolerance": 1e-4,
-        "stability_margin": float(base.attrs["stability_margin"]),
+        # FE runs only (their bound is 1e-4, not the kernel's 1e-6)
+        "fe_energy_error_max": float(np.nanmax(eerr)), "fe_energy_tolerance": 1e-4,
         "count": count, "probe": probe, "set": str(cfg.get("set", "")),
         "chain_dataset": str(inputs[0]), "Conventions": base.attrs.get("Conventions", ""),
         "references": base.attrs.get("references", ""),
