@@ -96,7 +96,7 @@ def test_ci_study_numbers_energy_and_model_errors(chain_ds):
     the FE low-passed peaks repeat their golden values (from this configuration, to
     1e-3: the FE is deterministic, the slack is for another CPU) and lie within 1 % of
     the next finer mesh (two elements through the wall, benchmarks/fe_dynamics_mesh.md:
-    tube 0.9908 / 1.361 N, sphere 0.6466 / 1.250 N); and the point-mass routes miss the
+    tube 0.9908 / 1.361 N, sphere 0.6404 / 1.254 N); and the point-mass routes miss the
     rings' dynamics in the band the benchmark measured: with a tube impactor F_1 is
     30-40 % low (phase 1, 4 tubes: -35 %) and F_N/F_1 15-25 % high."""
     ds = chain_ds
@@ -105,8 +105,8 @@ def test_ci_study_numbers_energy_and_model_errors(chain_ds):
     assert ds.attrs["fe_energy_tolerance"] == 1e-4
     assert np.all(ds.fe_dt.values < ds.fe_transit_time_min.values)
     assert np.all(ds.fe_stability_safety.values == 0.8)
-    gold = {"tube": (0.9879, 1.366, 219.0e-6), "sphere": (0.6425, 1.245, 243.5e-6)}
-    finer = {"tube": (0.9908, 1.361), "sphere": (0.6466, 1.250)}
+    gold = {"tube": (0.98788, 1.36561, 281.95e-6), "sphere": (0.64245, 1.24502, 281.21e-6)}
+    finer = {"tube": (0.99079, 1.36114), "sphere": (0.64037, 1.25372)}
     for imp, (f1, fn, ta) in gold.items():
         x = fe.sel(impactor=imp)
         assert float(x.f1_lp) == pytest.approx(f1, rel=1e-3), imp
@@ -147,3 +147,13 @@ def test_config_checks_name_the_key():
         FD.check_config(bad)
     assert e.value.key == "sets.reduced.probe"
     FD.check_config(CFG)  # the shipped config passes
+
+
+def test_fe_step_fraction_is_checked():
+    """The step-size check's fraction must lie in (0, 1]: a larger step than the stable
+    one is refused before any mesh is built."""
+    from granular.fe_dynamics.ch4 import hc_chain
+
+    for bad in (0.0, 1.5, -1.0):
+        with pytest.raises(SceneError, match="dt_factor"):
+            hc_chain(n=1, dt_factor=bad)

@@ -122,7 +122,7 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
              ring_dynamics: bool = True, large_deformation: bool = True,
              guide: float | None = None, bulk_viscosity: bool = False,
              lowpass: float = 20e3, record_interval: float = 0.2e-6,
-             striker: Striker | None = None) -> HCRun:
+             striker: Striker | None = None, dt_factor: float = 1.0) -> HCRun:
     """Run Chapter 4.1's chain and return its particle forces and mitigation ratios.
 
     Parameters
@@ -193,7 +193,7 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
                     bulk_viscosity=bulk_viscosity, wall=True)
         ch = Chain.build(bodies, o, striker=striker)
         n_rec = max(2, int(round(dur / record_interval)))
-        r = run(ch, dur, n_records=n_rec)
+        r = run(ch, dur, n_records=n_rec, dt=dt_factor * ch.dt)
         t = r.t
         if striker is None:
             F = np.column_stack([r.interface_force, r.wall_force[:, 0]])

@@ -181,7 +181,7 @@ def _chain_block(sc: dict, impactor: str) -> dict:
 
 def fe_run(sc: dict, table: dict[str, Material], count: int, v: float, n_through: int,
            duration: float, impactor: str, mesh: dict | None = None,
-           switch: dict | None = None):
+           switch: dict | None = None, dt_factor: float = 1.0):
     """One FE run of the scene (:func:`granular.fe_dynamics.ch4.hc_chain`).
 
     Parameters
@@ -204,6 +204,8 @@ def fe_run(sc: dict, table: dict[str, Material], count: int, v: float, n_through
     switch : dict, optional
         ``hc_chain`` ingredient switches (:data:`SWITCHES`): ``large_deformation``,
         ``guide`` [m], ``bulk_viscosity``.
+    dt_factor : float
+        The step as a fraction of the stable one, <= 1 (the step benchmark).
 
     Returns
     -------
@@ -228,7 +230,7 @@ def fe_run(sc: dict, table: dict[str, Material], count: int, v: float, n_through
                     h_contact=float(msh["h_contact"]), grading=float(msh["grading"]),
                     n_through=int(n_through), lowpass=float(sc["lowpass"]),
                     record_interval=float(sc["record_interval"]), striker=striker,
-                    **(switch or {}))
+                    dt_factor=dt_factor, **(switch or {}))
 
 
 def _warm_up(sc: dict, mat: Material, cal: xr.Dataset, table: dict[str, Material]) -> None:
