@@ -161,7 +161,13 @@ def hc_chain(n: int = 20, velocity: float = 0.1, r_over_t: float = 20.0,
         An external striker (e.g. :func:`sphere_striker`) in place of the impactor
         tube: the FE chain is then the N tubes alone and the striker's own mass and
         velocity are used (``mass_ratio`` and ``velocity`` only label the run). FE only.
+    dt_factor : float
+        FE step as a fraction of the stable step :attr:`Chain.dt`, in (0, 1] (a
+        step-size check).
     """
+    if isinstance(dt_factor, bool) or not (isinstance(dt_factor, (int, float))
+                                           and 0.0 < dt_factor <= 1.0):
+        raise SceneError("dt_factor", f"must be in (0, 1], got {dt_factor!r}")
     if striker is not None and not ring_dynamics:
         raise SceneError("striker", "an external striker is an FE impactor; the point-mass "
                                     "chain strikes with a tube")
