@@ -113,6 +113,9 @@ def model_error_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
             f"tubes on a rigid wall, N = {int(ds.attrs['probe'])}: with a short chain "
             "F_N/F_1 is not the text's mu(16). Raw FE peaks hold the rings' wall slaps and "
             "are mesh-converged to about 10-20 % only (benchmarks/fe_dynamics_mesh.md). "
+            "The FE reference is known to 1 % (mesh) and 2 % (step) at 0.1 m/s, to about "
+            "8 % on the low-passed peaks at 10 m/s (benchmarks/fe_dynamics_mesh.md, "
+            "fe_dynamics_step.md): a smaller error there is not resolved. "
             "CPU times are this machine's.")
     return write_table(df, stem, note, floatfmt=".4g")
 
