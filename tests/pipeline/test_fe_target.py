@@ -34,3 +34,16 @@ def test_fe_target_builds_and_repeats_its_goldens(tmp_path):
     assert len(want) > 50
     rows = gate.compare(new, want, gate.RTOL, tol)
     assert not rows, gate.table(rows)
+
+
+def test_full_set_is_one_config_switch_away(tmp_path):
+    """`--config 'fe_dynamics={set: full}'` selects the full set: the chain study and the
+    switch study (the reduced set has no switches), nothing else of the target; a set
+    that does not exist stops the workflow at parse time, naming the key."""
+    work = gate.scratch_copy(tmp_path / "full")
+    jobs = dry_jobs(work, "fe_dynamics", "--config", "fe_dynamics={set: full}")
+    assert jobs.get("fe_dynamics_study") == 2, jobs
+    assert dry_jobs(work, "fe_dynamics").get("fe_dynamics_study") == 1
+    r = smk(work, "fe_dynamics", "-n", "--config", "fe_dynamics={set: huge}", check=False)
+    assert r.returncode != 0
+    assert "config fe_dynamics.set: must be one of ['full', 'reduced']" in r.stdout + r.stderr
