@@ -87,7 +87,7 @@ def main(argv: list[str] | None = None) -> None:
         "(measured)", "",
         f"{N} steel spheres (2R = 20 mm, steel_t2: E = {st.E:.3g} Pa, nu = {st.nu}, rho = "
         f"{st.rho}) on a rigid wall, an identical striker at {V} m/s, {1e6 * DURATION:g} us; "
-        f"speed = 10 R / (t5 - t10) of the particle-force maxima of particles 5 and 10, raw "
+        f"speed = 10 R / (t10 - t5) of the particle-force maxima of particles 5 and 10, raw "
         f"and low-passed at {FC / 1e3:g} kHz. Text (Table 3): FE 555.2 m/s, theory 527.4, "
         "experiment 521.25 +- 5.16; the pipeline's DEM (N = 20): config/ch3.yaml sensor.",
         "",
