@@ -157,3 +157,29 @@ def test_fe_step_fraction_is_checked():
     for bad in (0.0, 1.5, -1.0):
         with pytest.raises(SceneError, match="dt_factor"):
             hc_chain(n=1, dt_factor=bad)
+
+
+def test_switch_study_on_the_ci_chain(chain_ds, tmp_path):
+    """The switch study reads the chain study: its base, point-mass and sphere rows are
+    the chain study's numbers; small strain at 0.1 m/s moves F_1/F_N/ratio by less than
+    2 % (measured on the reduced set: -0.05 / -1.5 / -1.4 %, benchmarks/
+    fe_dynamics_switches.md) and passes the energy check; with one velocity the ratio's
+    velocity change is 1."""
+    path = tmp_path / "chain.nc"
+    chain_ds.to_netcdf(path)
+    cfg = {**_ci_cfg(), "switches": ["small_strain"]}
+    sw = FD.switches(cfg, inputs=[str(path)])
+    b = sw.sel(velocity=0.1)
+    c = chain_ds.sel(velocity=0.1)
+    assert float(b.f1_lp.sel(variant="base")) == float(c.f1_lp.sel(impactor="tube", route="fe"))
+    assert float(b.fn_lp.sel(variant="point_masses")) == float(
+        c.fn_lp.sel(impactor="tube", route="tabulated"))
+    assert float(b.ratio_lp.sel(variant="sphere_impactor")) == float(
+        c.ratio_lp.sel(impactor="sphere", route="fe"))
+    for q in ("change_f1_lp", "change_fn_lp", "change_ratio_lp"):
+        x = float(b[q].sel(variant="small_strain"))
+        assert 0 < abs(x) < 0.02, (q, x)
+    assert float(b.change_fn_lp.sel(variant="small_strain")) == pytest.approx(-0.0145, abs=2e-3)
+    assert float(b.fe_energy_error.sel(variant="small_strain")) < 1e-4
+    np.testing.assert_allclose(sw.ratio_velocity_change.values, 1.0)
+    assert sw.cpu_time.attrs["nondeterministic"] == "timing"
