@@ -251,6 +251,14 @@ class Target:
     #: its studies integrate chains with the kernel; False: they do not (the FE
     #: calibrations), and run first, while rule numba_warmup compiles the kernel
     kernel: bool = True
+    #: its study jobs' priority (default 0, or 50 for kernel=False): a target of a few
+    #: long jobs starts them before the short ones, so that none is left for the end
+    priority: int | None = None
+
+    def study_priority(self) -> int:
+        if self.priority is not None:
+            return self.priority
+        return 0 if self.kernel else 50
 
 
 #: the flag of the rule that fills numba's cache of the kernel (rules/warmup.smk)
@@ -262,7 +270,7 @@ TARGETS = {}
 
 
 def target(name, *, title, studies, figures=None, tables=None, values=None, paper=None,
-           kernel=True):
+           kernel=True, priority=None):
     """Register a target's table (its rules are made by rules/targets.smk)."""
     studies = {k: (v if isinstance(v, Study) else Study(v)) for k, v in studies.items()}
     for s, st in studies.items():
@@ -272,7 +280,7 @@ def target(name, *, title, studies, figures=None, tables=None, values=None, pape
         if st.materials is None:
             st.materials = materials_of(st.cfg)
     TARGETS[name] = Target(name, title, studies, figures or {}, tables or {}, values,
-                           paper or {}, kernel)
+                           paper or {}, kernel, priority)
     # a bare function name is one of the target's figures module
     for items in (figures or {}, tables or {}):
         for k, item in items.items():

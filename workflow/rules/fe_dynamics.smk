@@ -20,6 +20,9 @@ _SWITCHES = bool(_FE_CFG["switches"])
 target(
     "fe_dynamics",
     title="FE dynamics",
+    # one job of most of a minute: after the calibrations and the kernel's warm-up (its
+    # point-mass routes use the kernel), before the many short chain studies
+    priority=10,
     studies={"chain": Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"]),
              **({"switches": Study(_FE_CFG, inputs=["chain"])} if _SWITCHES else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},

@@ -36,7 +36,7 @@ for _t in TARGETS.values():
                 benchmark=lambda w, t=_t: f"results/benchmarks/{t.name}_study/{w.study}.tsv",
             # the FE calibrations first (the other chapters read them), while the
             # kernel is compiled once (rules/warmup.smk)
-            priority: 0 if _t.kernel else 50
+            priority: _t.study_priority()
             log:
                 f"results/logs/{_t.name}_{{study}}.log",
             benchmark:
@@ -68,7 +68,7 @@ for _t in TARGETS.values():
                     t.name, t.studies[w.study].inputs)},
                 benchmark=lambda w, t=_t: (f"results/benchmarks/{t.name}_chunk/"
                                            f"{w.study}.{w.chunk}.tsv"),
-            priority: 0 if _t.kernel else 50
+            priority: _t.study_priority()
             log:
                 f"results/logs/{_t.name}_{{study}}.{{chunk}}.log",
             benchmark:
