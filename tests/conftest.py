@@ -36,7 +36,7 @@ LONG = ("tests/unit/test_fe_dynamics_calculix.py", "tests/unit/test_laws.py",
         "tests/pipeline/test_pipeline.py", "tests/unit/test_hostile.py",
         "tests/regression/test_ch2_regression.py", "tests/unit/test_fe_dynamics.py")
 LAST = ("tests/pipeline/test_slurm.py", "tests/pipeline/test_faults.py",
-        "tests/pipeline/test_report.py")
+        "tests/pipeline/test_report.py", "tests/pipeline/test_fe_target.py")
 
 
 def pytest_collection_modifyitems(config, items):
