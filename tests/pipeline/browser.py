@@ -38,8 +38,11 @@ def chromium(install: bool = True) -> str | None:
     return None
 
 
-def run(binary: str, url: str, *args: str, timeout: float = 120) -> str:
-    """Run Chromium on ``url`` with :data:`FLAGS`, a fresh profile and ``args``; stdout."""
+def run(binary: str, url: str, *args: str, timeout: float = 600) -> str:
+    """Run Chromium on ``url`` with :data:`FLAGS`, a fresh profile and ``args``; stdout.
+
+    The timeout only guards against a hung browser: a page takes seconds, but beside the
+    other test worker's pipeline runs one took over 120 s to start."""
     with tempfile.TemporaryDirectory(prefix="granular-chromium-") as profile:
         r = subprocess.run([binary, *FLAGS, f"--user-data-dir={profile}", *args, url],
                            capture_output=True, text=True, timeout=timeout)
