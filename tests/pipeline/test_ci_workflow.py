@@ -231,7 +231,7 @@ def test_materials_through_params_give_the_numbers_of_the_default_table(ci_run):
 REPRO_DATASETS = ("ch1/solitary", "ch2/mechanics", "ch2/validation", "ch3/sensor",
                   "ch4_hc/text_exponent", "ch4_kirigami/cells", "ch5/mass_modulus",
                   "ch5/experiments", "ch5/two_mass", "contact_laws/tubes_steel_ch5",
-                  "contact_laws/mesh_study", "numerics/ch3_hertz")
+                  "contact_laws/mesh_study", "numerics/ch3_hertz", "fe_dynamics/chain")
 
 
 def test_two_clean_runs_give_bitwise_identical_data(ci_run, tmp_path):
@@ -240,8 +240,9 @@ def test_two_clean_runs_give_bitwise_identical_data(ci_run, tmp_path):
     work = gate.scratch_copy(tmp_path / "second")
     every = sorted(p.relative_to(ci_run) for p in gate.study_datasets(ci_run / "results"))
     # chapters (ch1-3: 15, ch4_hc: 9, ch4_kirigami: 6, ch5: 16 maps and 3 studies),
-    # contact_laws (11), numerics (its scenes and the speed-up against chain length)
-    assert len(every) == 60 + len(NUMERICS_SCENES) + 1
+    # contact_laws (11), fe_dynamics (1), numerics (its scenes and the speed-up against
+    # chain length)
+    assert len(every) == 61 + len(NUMERICS_SCENES) + 1
     subset = [f"results/{d}.nc" for d in REPRO_DATASETS]
     # the subset reaches every rule that the whole set of datasets needs
     assert dry_jobs(ci_run, *subset, "--forceall").keys() == dry_jobs(
