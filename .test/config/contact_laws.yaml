@@ -24,6 +24,8 @@ contact_laws:
       nonlinear: true
       yield_stress: 2.70e+8
       box: {inner: 0.01910, guide: 0.01950}
+      chunks: 1             # whole (the full configuration splits it in two): the
+                            # reproducibility test reruns one job of each rule
     tubes_brass:
       kind: tube
       material: brass_ch5
