@@ -782,7 +782,7 @@ def test_interrupt_while_numba_compiles_is_one_line(tmp_path):
     compiler calls back into Python, where the interrupt cannot propagate; Python would
     print "Exception ignored ... Traceback" and go on (exit 0, or an internal error
     from the half-compiled library). The CLI must still stop with the one line and 130.
-    The moments are fractions of an uninterrupted cold check (about 10 s here)."""
+    The moments are fractions of an uninterrupted cold check (11.7 s measured here)."""
     (tmp_path / "s.yaml").write_text(GOOD_TEXT)
 
     def cold(i: int, delay: float | None) -> tuple[int, str, float]:

@@ -64,8 +64,8 @@ from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies.common import ChapterScene, int_list, integer, within
 
-__all__ = ["chain_scene", "numerics_scene", "measure", "velocity", "mass_ratio", "thickness",
-           "length", "impactor_of", "impactor_law", "impactor_label", "readings",
+__all__ = ["chain_scene", "tube_mass", "numerics_scene", "measure", "velocity", "mass_ratio",
+           "thickness", "length", "impactor_of", "impactor_law", "impactor_label", "readings",
            "validation", "stress", "gravity",
            "text_exponent", "FORMS", "IMPACTOR_SHAPES", "HERTZ_MODELS"]
 
@@ -236,6 +236,14 @@ def impactor_law(imp: dict, cal: xr.Dataset, r_over_t: float, tube: Material,
     return sphere_on_tube_spec(g, sphere, rs, tube, r_tube, imp["hertz"])
 
 
+def tube_mass(mat: Material, a: float, length: float, r_over_t: float) -> float:
+    """Mass [kg] of a tube of outer diameter ``a`` [m], ``length`` [m] and wall
+    ``t = (a/2) / r_over_t``."""
+    R = a / 2
+    t = R / r_over_t
+    return mat.rho * math.pi * (R**2 - (R - t) ** 2) * length
+
+
 def chain_scene(cal: xr.Dataset, cfg: dict, mat: Material, r_over_t: float, count: int,
                 velocity: float, mass_ratio: float, form: str, duration: float,
                 law: dict | None = None, materials: dict[str, Material] | None = None
@@ -251,7 +259,7 @@ def chain_scene(cal: xr.Dataset, cfg: dict, mat: Material, r_over_t: float, coun
     geometry_of(cal, r_over_t)  # the calibration must hold this R/t
     R = a / 2
     t = R / r_over_t
-    m = mat.rho * math.pi * (R**2 - (R - t) ** 2) * length
+    m = tube_mass(mat, a, length, r_over_t)
     link = law if law is not None else law_spec(cal, r_over_t, "link", form)
     if law is None:
         wall = law_spec(cal, r_over_t, "wall", form)

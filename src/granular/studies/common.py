@@ -28,7 +28,11 @@ from granular.core.settings import Numerics
 from granular.core.system import System
 
 __all__ = ["ChapterScene", "n_particles", "study_block", "n_contacts", "int_list", "integer",
-           "within", "increasing", "distinct", "below"]
+           "within", "increasing", "distinct", "below", "TIMING"]
+
+#: attribute that marks a dataset variable as a measurement of the machine (CPU or wall
+#: times): not gated, not compared between runs (tests/regression/gate.py)
+TIMING = {"nondeterministic": "timing"}
 
 
 @dataclass

@@ -57,10 +57,11 @@ from granular.base.errors import SceneError
 from granular.base.materials import Material, load_materials
 from granular.fe_dynamics.ch4 import hc_chain, lowpass, sphere_striker
 from granular.io.dataset import study_attrs
+from granular.measures.instrument import sensor_particle_force
 from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies import ch4_hc
-from granular.studies.common import integer
+from granular.studies.common import TIMING, integer
 
 __all__ = ["check_config", "chain", "fe_run", "measures", "momentum_of", "switches", "IMPACTORS",
            "QUANTITIES", "ROUTES", "SWITCHES"]
@@ -88,8 +89,6 @@ SWITCHES = {
     "guide_19.50mm": {"guide": 0.5 * 19.50e-3},
     "bulk_viscosity": {"bulk_viscosity": True},
 }
-#: a measurement of the machine, left out of the regression gate
-TIMING = {"nondeterministic": "timing"}
 
 
 def check_config(cfg: dict, materials: dict | None = None, config: dict | None = None
@@ -143,7 +142,7 @@ def measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
         ``{name: value}`` for every name of :data:`QUANTITIES` [N, 1, s]; the arrival
         NaN where the impulse does not reach the fraction within the run.
     """
-    pf = 0.5 * (contact_force[:, :-1] + contact_force[:, 1:])
+    pf = sensor_particle_force(contact_force[:, :-1], contact_force[:, 1:])
     lp = lowpass(t, pf, fc)
     j = probe - 1
     f1, fn = float(lp[:, 0].max()), float(lp[:, j].max())
@@ -163,9 +162,8 @@ def measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
 def momentum_of(sc: dict, table: dict[str, Material], v: float) -> float:
     """The impactor's momentum M v [N s], M = (M/m) m with m the tube's mass (as
     ``ch4_hc.chain_scene`` sets it)."""
-    mat = table[sc["material"]]
-    R = 0.5 * float(sc["a"])
-    m = mat.rho * np.pi * (R**2 - (R - R / float(sc["r_over_t"])) ** 2) * float(sc["length"])
+    m = ch4_hc.tube_mass(table[sc["material"]], float(sc["a"]), float(sc["length"]),
+                         float(sc["r_over_t"]))
     return float(sc["mass_ratio"]) * m * float(v)
 
 
@@ -245,6 +243,19 @@ def _warm_up(sc: dict, mat: Material, cal: xr.Dataset, table: dict[str, Material
     run(s.system, s.duration, s.record, s.numerics)
 
 
+def _setup(cfg: dict, materials: dict[str, Material] | None, inputs, what: str):
+    """What both studies read first: their input dataset (loaded), the material table,
+    the ``chain`` block and its run numbers ``count, probe, duration [s], lowpass [Hz],
+    arrival fraction``."""
+    if not inputs:
+        raise SceneError("fe_dynamics", f"needs {what}")
+    with xr.open_dataset(inputs[0]) as f:
+        data = f.load()
+    sc = cfg["chain"]
+    return (data, materials or load_materials(), sc, int(cfg["count"]), int(cfg["probe"]),
+            float(cfg["duration"]), float(sc["lowpass"]), float(sc["arrival_fraction"]))
+
+
 def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
           ) -> xr.Dataset:
     """FE against the DEM routes on the reduced (or the full) Chapter 4.1 scene.
@@ -265,17 +276,10 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         Dimensions ``velocity`` (the cases), ``impactor`` (:data:`IMPACTORS`),
         ``route`` (:data:`ROUTES`), ``dem_route`` (the DEM routes).
     """
-    if not inputs:
-        raise SceneError("fe_dynamics", "needs the tube calibration dataset "
-                                        "(results/contact_laws/tubes_al6061.nc)")
-    with xr.open_dataset(inputs[0]) as f:
-        cal = f.load()
-    table = materials or load_materials()
-    sc = cfg["chain"]
+    cal, table, sc, count, probe, duration, fc, frac = _setup(
+        cfg, materials, inputs, "the tube calibration dataset "
+                                "(results/contact_laws/tubes_al6061.nc)")
     mat = table[sc["material"]]
-    count, probe = int(cfg["count"]), int(cfg["probe"])
-    duration = float(cfg["duration"])
-    fc, frac = float(sc["lowpass"]), float(sc["arrival_fraction"])
     cases = cfg["cases"]
     nv, ni, nr = len(cases), len(IMPACTORS), len(ROUTES)
     q = {name: np.full((nv, ni, nr), np.nan) for name, _, _ in QUANTITIES}
@@ -321,7 +325,7 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                     q[name][iv, ii, ir] = val
                 # the low-passed particle forces on a common time grid (the routes'
                 # records share the interval; the shorter record sets the length)
-                pf = 0.5 * (F[:, :-1] + F[:, 1:])
+                pf = sensor_particle_force(F[:, :-1], F[:, 1:])
                 lp = lowpass(tt, pf, fc)
                 if series.shape[3] == 0:
                     series = np.full((nv, ni, nr, tt.size, count), np.nan)
@@ -422,16 +426,8 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         step, ``ratio_velocity_change`` (ratio at the highest over the lowest velocity)
         and the CPU time.
     """
-    if not inputs:
-        raise SceneError("fe_dynamics", "needs the chain study's dataset "
-                                        "(results/fe_dynamics/chain.nc)")
-    with xr.open_dataset(inputs[0]) as f:
-        base = f.load()
-    table = materials or load_materials()
-    sc = cfg["chain"]
-    count, probe = int(cfg["count"]), int(cfg["probe"])
-    duration = float(cfg["duration"])
-    fc, frac = float(sc["lowpass"]), float(sc["arrival_fraction"])
+    base, table, sc, count, probe, duration, fc, frac = _setup(
+        cfg, materials, inputs, "the chain study's dataset (results/fe_dynamics/chain.nc)")
     names = list(cfg["switches"])
     variants = ["base", *names, "point_masses", "sphere_impactor"]
     nv, nw = len(cfg["cases"]), len(variants)

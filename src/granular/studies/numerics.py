@@ -94,7 +94,7 @@ from granular.numerics.integrate import run
 from granular.numerics.reference import SolveIvpFailed, run_reference
 from granular.scene import build_scene
 from granular.studies import ch2, ch4_hc, ch4_kirigami, ch5
-from granular.studies.common import ChapterScene
+from granular.studies.common import TIMING, ChapterScene
 
 __all__ = ["check_config", "Case", "case_of", "filled_entry", "CHAPTER_BLOCKS", "set_key",
            "observables", "work_precision", "fit_order", "FIXED_STEP", "SCIPY_METHODS"]
@@ -146,9 +146,6 @@ FORMS = ("scene", "composite", "layered", "batch", "hollow", "kirigami", "ch5_ma
 CHAPTER_FORMS = {"composite": ch2.composite_scene, "layered": ch2.layered_scene,
                  "hollow": ch4_hc.numerics_scene, "kirigami": ch4_kirigami.numerics_scene,
                  "ch5_map": ch5.numerics_scene}
-
-#: attribute that marks a variable as a measurement of the machine (not gated)
-TIMING = {"nondeterministic": "timing"}
 
 
 @dataclass
