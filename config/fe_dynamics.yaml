@@ -41,6 +41,7 @@ fe_dynamics:
       count: 20
       probe: 16             # the text's mu(16), sec. 4.1.3.1
       duration: 2.76e-3     # s: (N + 3) x 120 us
+      chunks: 4             # one job per velocity (about 30 min of CPU each)
       cases:
         - {velocity: 0.1, n_through: 2}
         - {velocity: 0.5, n_through: 2}

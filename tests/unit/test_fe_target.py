@@ -33,11 +33,16 @@ def _ci_cfg() -> dict:
 
 
 @pytest.fixture(scope="module")
-def chain_ds(tmp_path_factory):
+def cal_path(tmp_path_factory):
     fam = {**CI_CAL["families"]["tubes_al6061"], "mesh": CI_CAL["mesh"], "r_over_t": [20]}
     path = tmp_path_factory.mktemp("cal") / "tubes_al6061.nc"
     CL.tubes(fam).to_netcdf(path)
-    return FD.chain(_ci_cfg(), inputs=[str(path)])
+    return path
+
+
+@pytest.fixture(scope="module")
+def chain_ds(cal_path):
+    return FD.chain(_ci_cfg(), inputs=[str(cal_path)])
 
 
 def test_measures_of_known_pulses():
@@ -183,3 +188,37 @@ def test_switch_study_on_the_ci_chain(chain_ds, tmp_path):
     assert float(b.fe_energy_error.sel(variant="small_strain")) < 1e-4
     np.testing.assert_allclose(sw.ratio_velocity_change.values, 1.0)
     assert sw.cpu_time.attrs["nondeterministic"] == "timing"
+
+
+def test_split_chain_study_merges_to_the_one_job(cal_path, tmp_path):
+    """A set with ``chunks`` runs its cases as that many jobs (config/fe_dynamics.yaml's
+    full set: one per velocity); merged, every data variable but the CPU times equals
+    the one job's bitwise, in the config's order of the cases, and the attributes keep
+    the worst energy error. Three cases in two chunks (100 us, one element through the
+    wall): chunk 0 runs 0.1 and 10 m/s, chunk 1 runs 1 m/s."""
+    cfg = {**_ci_cfg(), "duration": 1.0e-4,
+           "cases": [{"velocity": v, "n_through": 1} for v in (0.1, 1.0, 10.0)]}
+    whole = FD.chain(cfg, inputs=[str(cal_path)])
+    paths = []
+    for k in range(2):
+        part = FD.chain({**cfg, "chunk": k, "chunks": 2}, inputs=[str(cal_path)])
+        assert list(part.velocity.values) == [[0.1, 10.0], [1.0]][k]
+        paths.append(tmp_path / f"chain.{k}.nc")
+        part.to_netcdf(paths[-1])
+    merged = FD.merge_chain({"name": "chain", "chunks": 2}, inputs=[str(p) for p in paths])
+    assert list(merged.velocity.values) == [0.1, 1.0, 10.0]
+    for name in whole.data_vars:
+        if "nondeterministic" in whole[name].attrs:
+            continue
+        np.testing.assert_array_equal(merged[name].values, whole[name].values, err_msg=name)
+    np.testing.assert_array_equal(merged.n_through.values, whole.n_through.values)
+    assert merged.attrs["energy_error"] == whole.attrs["energy_error"]
+    assert merged.attrs["fe_energy_error_max"] == whole.attrs["fe_energy_error_max"]
+    assert merged.attrs["n_runs"] == whole.attrs["n_runs"]
+    # a missing chunk is named, not merged into a shorter table
+    with pytest.raises(SceneError, match="chunks hold velocities"):
+        FD.merge_chain({"name": "chain", "chunks": 2}, inputs=[str(paths[0])])
+    with pytest.raises(SceneError) as e:
+        FD.check_config({**CFG, "sets": {**CFG["sets"],
+                                         "full": {**CFG["sets"]["full"], "chunks": 5}}})
+    assert e.value.key == "sets.full.chunks"

@@ -12,6 +12,15 @@ check_target("fe_dynamics", _fe)
 _FE = config["fe_dynamics"]
 # the study sees the chosen set only: editing the other set reruns nothing
 _FE_CFG = {"set": _FE["set"], "chain": _FE["chain"], **_FE["sets"][_FE["set"]]}
+# a set with `chunks` n runs its chain study as n jobs, each a share of the cases (one
+# velocity's FE runs take a quarter of an hour in the full set), merged in their order
+_CHUNKS = int(_FE_CFG.pop("chunks", 1))
+if _CHUNKS > 1:
+    _CHAIN = Study([{**_FE_CFG, "chunk": k, "chunks": _CHUNKS} for k in range(_CHUNKS)],
+                   inputs=["contact_laws/tubes_al6061"], chunks=_CHUNKS,
+                   merge="granular.studies.fe_dynamics:merge_chain")
+else:
+    _CHAIN = Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"])
 
 # the ingredient switches (large rotations, guides, bulk viscosity) where the set names
 # any: the full set; the reduced one leaves them out for its CPU budget
@@ -23,7 +32,7 @@ target(
     # one job of most of a minute: after the calibrations and the kernel's warm-up (its
     # point-mass routes use the kernel), before the many short chain studies
     priority=10,
-    studies={"chain": Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"]),
+    studies={"chain": _CHAIN,
              **({"switches": Study(_FE_CFG, inputs=["chain"])} if _SWITCHES else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                    subcategory="FE against DEM")},

@@ -21,6 +21,7 @@ definitions:
             n_through: {type: integer, minimum: 1, maximum: 6}
           required: [velocity, n_through]
           additionalProperties: false
+      chunks: {type: integer, minimum: 1, maximum: 16}
       switches:
         type: array
         uniqueItems: true

@@ -63,8 +63,8 @@ from granular.scene import build_scene
 from granular.studies import ch4_hc
 from granular.studies.common import TIMING, integer
 
-__all__ = ["check_config", "chain", "fe_run", "measures", "momentum_of", "switches", "IMPACTORS",
-           "QUANTITIES", "ROUTES", "SWITCHES"]
+__all__ = ["check_config", "chain", "fe_run", "measures", "merge_chain", "momentum_of",
+           "switches", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
 
 IMPACTORS = ("tube", "sphere")
 #: the FE first, then the DEM routes (the calibration's two forms, ch4_hc.FORMS)
@@ -108,6 +108,10 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
         vs = [float(c["velocity"]) for c in s.get("cases", [])]
         if len(set(vs)) != len(vs):
             raise SceneError(f"sets.{sname}.cases", f"velocities must differ, got {vs}")
+        n = integer(s.get("chunks", 1), f"sets.{sname}.chunks")
+        if not 1 <= n <= max(len(vs), 1):
+            raise SceneError(f"sets.{sname}.chunks", f"must be in [1, number of cases = "
+                                                     f"{len(vs)}], got {n}")
     table = materials or load_materials()
     sc = cfg.get("chain") or {}
     for key, mat in (("chain.material", sc.get("material")),
@@ -280,7 +284,7 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         cfg, materials, inputs, "the tube calibration dataset "
                                 "(results/contact_laws/tubes_al6061.nc)")
     mat = table[sc["material"]]
-    cases = cfg["cases"]
+    cases = _share(cfg)
     nv, ni, nr = len(cases), len(IMPACTORS), len(ROUTES)
     q = {name: np.full((nv, ni, nr), np.nan) for name, _, _ in QUANTITIES}
     cpu = np.full((nv, ni, nr), np.nan)
@@ -332,14 +336,71 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                     t_series = tt
                 n = min(tt.size, series.shape[3])
                 series[iv, ii, ir, :n] = lp[:n]
-    return _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs)
+    return _dataset(cfg, cases, q, cpu, fe_vars, series, t_series, dem_results, hashes,
+                    inputs)
 
 
-def _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
+def _share(cfg: dict) -> list[dict]:
+    """The cases a job runs: all of them, or with ``chunks`` n the ``chunk``-th k of n
+    jobs the cases k, k + n, k + 2n, ... (each case is its own runs, so a split study
+    merged by :func:`merge_chain` holds the one job's numbers)."""
+    cases = list(cfg["cases"])
+    if "chunks" not in cfg:
+        return cases
+    k, n = int(cfg.get("chunk", 0)), int(cfg["chunks"])
+    if not 0 <= k < n <= len(cases):
+        raise SceneError("fe_dynamics.chunks", f"chunk {k} of {n} must be in [0, {n}) "
+                                               f"with {n} <= {len(cases)} cases")
+    return cases[k::n]
+
+
+#: attributes of a chunk that its merge combines (the rest are the chunks' common ones)
+_MERGED_ATTRS = {"dt_min": min, "stability_margin": min, "dt_max": max,
+                 "energy_error": max, "dem_energy_error": max, "fe_energy_error_max": max,
+                 "validity_ratio_max": max, "energy_tolerance": max, "n_runs": sum,
+                 "links_beyond_calibrated_range": sum, "links_beyond_validity": sum,
+                 "links_closed": sum}
+
+
+def merge_chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
+                ) -> xr.Dataset:
+    """Join the chunk datasets of a split ``chain`` study (``inputs``, each a share of
+    the cases, :func:`_share`) in the config's order of the cases.
+
+    The numbers are each case's own runs, so every data variable is the one job's; the
+    global attributes are combined over the chunks (the worst energy error and
+    stability margin, the sums of runs and links), and the scene hash is the hash of
+    the chunks' hashes.
+    """
+    parts = [xr.load_dataset(p) for p in inputs]
+    if not parts:
+        raise SceneError("fe_dynamics.chunks", "no chunk datasets to merge")
+    order = [float(v) for v in parts[0].attrs["cases_velocity"]]
+    ds = xr.concat(parts, dim="velocity", data_vars="minimal", coords="minimal",
+                   compat="equals", join="exact")
+    got = [float(v) for v in ds.velocity.values]
+    if sorted(got) != sorted(order) or len(set(got)) != len(got):
+        raise SceneError("fe_dynamics.chunks", f"the chunks hold velocities {got}, not "
+                                               f"{order}")
+    ds = ds.isel(velocity=[got.index(v) for v in order])
+    attrs = {k: v for k, v in parts[0].attrs.items() if k not in ("chunk", "chunks")}
+    for k, how in _MERGED_ATTRS.items():
+        if k in attrs:
+            attrs[k] = type(attrs[k])(how(p.attrs[k] for p in parts))
+    notes = sorted({p.attrs.get("checks_note", "") for p in parts} - {""})
+    attrs["checks_note"] = "; ".join(notes)
+    attrs["scene_hash"] = hashlib.sha256(
+        "".join(str(p.attrs["scene_hash"]) for p in parts).encode()).hexdigest()
+    attrs["chunks_merged"] = len(parts)
+    ds.attrs = attrs
+    return ds
+
+
+def _dataset(cfg, cases, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
              ) -> xr.Dataset:
     sc = cfg["chain"]
     fc = float(sc["lowpass"])
-    vel = [float(c["velocity"]) for c in cfg["cases"]]
+    vel = [float(c["velocity"]) for c in cases]
     coords = {
         "velocity": ("velocity", vel, {"units": "m s-1", "long_name": "impact velocity"}),
         "impactor": ("impactor", list(IMPACTORS), {"units": "1", "long_name": "impactor: a "
@@ -349,7 +410,7 @@ def _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
                   "(tabulated curve, fitted power law)"}),
         "dem_route": ("dem_route", list(ROUTES[1:]), {"units": "1", "long_name":
                       "point-mass route on the static calibration"}),
-        "n_through": ("velocity", [int(c["n_through"]) for c in cfg["cases"]],
+        "n_through": ("velocity", [int(c["n_through"]) for c in cases],
                       {"units": "1", "long_name": "FE elements through the tube wall"}),
         "time": ("time", t_series, {"units": "s", "long_name": "time since impact"}),
         "particle": ("particle", np.arange(1, int(cfg["count"]) + 1),
@@ -391,6 +452,8 @@ def _dataset(cfg, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
     fe_err = float(np.nanmax(fe_vars["energy_error"]))
     ds.attrs.update({
         "set": str(cfg.get("set", "")), "count": int(cfg["count"]),
+        # every case of the set, in order, whichever share of them this job ran
+        "cases_velocity": [float(c["velocity"]) for c in cfg["cases"]],
         "probe": int(cfg["probe"]), "duration": float(cfg["duration"]),
         "r_over_t": float(sc["r_over_t"]), "mass_ratio": float(sc["mass_ratio"]),
         "lowpass": fc, "arrival_fraction": float(sc["arrival_fraction"]),
