@@ -222,3 +222,24 @@ def test_split_chain_study_merges_to_the_one_job(cal_path, tmp_path):
         FD.check_config({**CFG, "sets": {**CFG["sets"],
                                          "full": {**CFG["sets"]["full"], "chunks": 5}}})
     assert e.value.key == "sets.full.chunks"
+
+
+def test_values_are_the_text_mu16_only_on_its_chain(chain_ds, tmp_path):
+    """The paper rows ``@fe`` (PTFE sphere) and ``@fe_tube_impactor`` are the FE's
+    low-passed F_16/F_1, given only where the dataset is the text's chain (20 tubes,
+    probe 16, R/t = 20, M/m = 1): the CI's 2-tube chain gives none. Table 7's R/t = 20
+    row is the 1 m/s one, absent here (0.1 m/s only). The mu(16) figure draws from the
+    same numbers."""
+    from granular.figures import fe_dynamics as F
+
+    assert F.values(chain_ds) == {}
+    ds = chain_ds.copy()
+    ds.attrs = {**chain_ds.attrs, "count": 20, "probe": 16}
+    out = F.values(ds)
+    assert sorted(out) == ["ch4.mu16.v0.1@fe", "ch4.mu16.v0.1@fe_tube_impactor"]
+    assert out["ch4.mu16.v0.1@fe"]["value"] == float(
+        chain_ds.ratio_lp.sel(velocity=0.1, impactor="sphere", route="fe"))
+    assert out["ch4.mu16.v0.1@fe_tube_impactor"]["value"] == float(
+        chain_ds.ratio_lp.sel(velocity=0.1, impactor="tube", route="fe"))
+    paths = F.mu16(ds, tmp_path / "mu16", paper={"ch4.mu16.v0.1": {"value": 0.755}})
+    assert all(p.stat().st_size > 0 for p in paths)

@@ -22,6 +22,9 @@ if _CHUNKS > 1:
 else:
     _CHAIN = Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"])
 
+# mu(16) (Zhang sec. 4.1.3.1) and the paper rows @fe where the set probes tube 16
+_MU16 = int(_FE_CFG["probe"]) == 16
+
 # the ingredient switches (large rotations, guides, bulk viscosity) where the set names
 # any: the full set; the reduced one leaves them out for its CPU budget
 _SWITCHES = bool(_FE_CFG["switches"])
@@ -35,8 +38,13 @@ target(
     studies={"chain": _CHAIN,
              **({"switches": Study(_FE_CFG, inputs=["chain"])} if _SWITCHES else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
-                                   subcategory="FE against DEM")},
+                                   subcategory="FE against DEM"),
+             # the text's mu(16) where the set is its chain (the full set: 20 tubes)
+             **({"mu16": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
+                                paper=True, subcategory="FE against DEM")} if _MU16 else {})},
     tables={"model_error": Table(["chain"], func="model_error_table"),
             **({"switches": Table(["switches"], func="switches_table")} if _SWITCHES
                else {})},
+    values=Values(["chain"]) if _MU16 else None,
+    paper=paper_values_of("ch4_hc") if _MU16 else None,
 )

@@ -21,9 +21,11 @@ from granular.measures.mitigation import lognormal
 
 __all__ = ["fig24b", "fig24cd", "fig63", "fig25b", "fig26", "fig27", "fig29", "fig30", "fig31",
            "fig64b", "fig65", "table6", "table7", "table8", "table_mu16", "table_impactors",
-           "table_laws", "table_trends", "trends", "values", "ROUTE_NOTE"]
+           "table_laws", "table_trends", "trends", "values", "MU16_KEYS", "ROUTE_NOTE"]
 
 MODEL = "DEM, links from plane-strain FE (tabulated)"
+#: impact velocity [m/s] -> the suffix of its mu(16) id in config/paper_values.yaml
+MU16_KEYS = {0.1: "v0.1", 0.5: "v0.5", 1.0: "v1", 10.0: "v10"}
 
 
 def _impactor(ds: xr.Dataset) -> str:
@@ -373,7 +375,7 @@ def table_mu16(vel: xr.Dataset, rd: xr.Dataset, stem: str | Path,
     """mu(16) at each impact velocity (sec. 4.1.3.1), readings beside the text."""
     rows = []
     rt = float(vel.attrs["r_over_t"])
-    keys = {0.1: "v0.1", 0.5: "v0.5", 1.0: "v1", 10.0: "v10"}
+    keys = MU16_KEYS
     for c in vel.case.values:
         a = float(vel.mu.sel(case=c, form="tabulated", particle=16))
         text = _pv(paper, f"ch4.mu16.{keys.get(float(c), '')}")
@@ -397,7 +399,7 @@ def table_impactors(vel: xr.Dataset, mr: xr.Dataset, th: xr.Dataset, ln: xr.Data
     rows = []
     rt0 = float(rd.attrs["r_over_t"])
     v6, v7 = float(rd.attrs["mass_ratio_velocity"]), float(rd.attrs["thickness_velocity"])
-    keys = {0.1: "v0.1", 0.5: "v0.5", 1.0: "v1", 10.0: "v10"}
+    keys = MU16_KEYS
     qs = []
     cases = list(zip(rd.velocity.values, rd.mass_ratio.values, rd.r_over_t.values,
                      strict=True))
@@ -466,7 +468,7 @@ def values(vel: xr.Dataset, mr: xr.Dataset, th: xr.Dataset, ln: xr.Dataset,
     out: dict = {}
     tab = "tabulated"
     imp = _impactor(vel)
-    keys = {0.1: "v0.1", 0.5: "v0.5", 1.0: "v1", 10.0: "v10"}
+    keys = MU16_KEYS
     for v, key in keys.items():
         if v in vel.case.values:
             d = vel.sel(case=v, form=tab)

@@ -16,7 +16,7 @@ import xarray as xr
 
 from granular.figures.plotting import plt, save, write_table
 
-__all__ = ["model_error", "model_error_table", "switches_table"]
+__all__ = ["model_error", "model_error_table", "mu16", "switches_table", "values"]
 
 #: the panels of the figure: (variable, label)
 PANELS = (("f1_lp", r"peak $F_1$ (low-passed)"), ("fn_lp", r"peak $F_N$ (low-passed)"),
@@ -110,8 +110,9 @@ def model_error_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
             f"body (granular.fe_dynamics), energy balance refused above "
             f"{ds.attrs['fe_energy_tolerance']:g}; DEM: point masses on the static "
             f"calibration ({ds.attrs['calibration']}). Chain: {int(ds.attrs['count'])} "
-            f"tubes on a rigid wall, N = {int(ds.attrs['probe'])}: with a short chain "
-            "F_N/F_1 is not the text's mu(16). Raw FE peaks hold the rings' wall slaps and "
+            f"tubes on a rigid wall, N = {int(ds.attrs['probe'])}" + (
+                ": F_N/F_1 is the text's mu(16) (sec. 4.1.3.1). " if _is_mu16(ds) else
+                ": with a short chain F_N/F_1 is not the text's mu(16). ") + "Raw FE peaks hold the rings' wall slaps and "
             "are mesh-converged to about 10-20 % only (benchmarks/fe_dynamics_mesh.md). "
             "The FE reference is known to 1 % (mesh) and 2 % (step) at 0.1 m/s, to about "
             "8 % on the low-passed peaks at 10 m/s (benchmarks/fe_dynamics_mesh.md, "
@@ -146,3 +147,90 @@ def switches_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
             "velocity dependence of F_N/F_1 under each variant. CPU times are this "
             "machine's.")
     return write_table(pd.DataFrame(rows), stem, note, floatfmt=".4g")
+
+
+def _is_mu16(ds: xr.Dataset) -> bool:
+    """Whether F_N / F_1 of the dataset is the text's mu(16): its 20 tubes, probe 16,
+    R/t = 20, M/m = 1 (sec. 4.1.3.1)."""
+    a = ds.attrs
+    return (int(a["count"]) == 20 and int(a["probe"]) == 16 and float(a["r_over_t"]) == 20
+            and float(a["mass_ratio"]) == 1)
+
+
+#: the figure's curves: (impactor, route, label, line style)
+MU16_CURVES = (("sphere", "fe", "FE, PTFE sphere impactor (the text's)", "-"),
+               ("tube", "fe", "FE, tube impactor", "-"),
+               ("sphere", "tabulated", "point masses, PTFE sphere", "--"),
+               ("tube", "tabulated", "point masses, tube impactor", "--"))
+
+
+def mu16(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Path]:
+    """mu(16) = F_16 / F_1 against the impact velocity (Zhang sec. 4.1.3.1, App. K): the
+    FE with each impactor, the point masses on the tabulated calibration with each, and
+    the text's (3D ABAQUS/Explicit) values; (a) the low-passed peaks, (b) the raw ones.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The ``chain`` study of the full set (20 tubes, probe 16).
+    stem : str or Path
+        Output path without suffix.
+    paper : dict, optional
+        ``{id: {value}}`` of the Chapter 4 entries (config/paper_values.yaml).
+    """
+    from granular.figures.ch4_hc import MU16_KEYS
+
+    v = ds.velocity.values.astype(float)
+    colours = {"sphere": "C0", "tube": "C1"}
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.9), sharey=True, layout="constrained")
+    text = [((paper or {}).get(f"ch4.mu16.{MU16_KEYS.get(float(x), '')}") or {}).get("value")
+            for x in v]
+    for ax, var, tag in zip(axes, ("ratio_lp", "ratio_raw"),
+                            (f"(a) low-passed at {ds.attrs['lowpass'] / 1e3:g} kHz",
+                             "(b) raw peaks"), strict=True):
+        for imp, route, label, ls in MU16_CURVES:
+            y = ds[var].sel(impactor=imp, route=route).values
+            ax.plot(v, y, ls=ls, marker="^" if imp == "sphere" else "o",
+                    color=colours[imp], mfc=colours[imp] if route == "fe" else "none",
+                    label=label)
+        tv = np.array([np.nan if t is None else float(t) for t in text])
+        if np.isfinite(tv).any():
+            ax.plot(v, tv, "k*", ms=9, ls=":", label="text (3D ABAQUS/Explicit)")
+        ax.set_xscale("log")
+        ax.set_xlabel("impact velocity [m/s]")
+        ax.set_title(tag, loc="left", fontsize="medium")
+    axes[0].set_ylabel(r"$\mu(16) = F_{16} / F_1$")
+    axes[0].legend(loc="best", fontsize="small")
+    fig.suptitle(f"mu(16) of {int(ds.attrs['count'])} tubes R/t = "
+                 f"{ds.attrs['r_over_t']:g}, M/m = {ds.attrs['mass_ratio']:g}: plane-strain "
+                 "FE against point masses", fontsize="medium")
+    return save(fig, stem)
+
+
+def values(ds: xr.Dataset) -> dict:
+    """Routes ``@fe`` (the PTFE sphere, the text's impactor) and ``@fe_tube_impactor`` of
+    the text's mu(16) ids (sec. 4.1.3.1, Table 7's R/t = 20 at 1 m/s): the low-passed
+    F_16 / F_1 of the FE, where the dataset is the text's chain (the full set); none
+    for a shorter chain, whose F_N / F_1 is another quantity."""
+    from granular.figures.ch4_hc import MU16_KEYS
+
+    if not _is_mu16(ds):
+        return {}
+    out: dict = {}
+    fc = ds.attrs["lowpass"] / 1e3
+    for imp, route in (("sphere", "fe"), ("tube", "fe_tube_impactor")):
+        for x in ds.velocity.values.astype(float):
+            key = MU16_KEYS.get(float(x))
+            if key is None:
+                continue
+            sel = ds.sel(velocity=x, impactor=imp)
+            val = float(sel.ratio_lp.sel(route="fe"))
+            note = (f"plane-strain FE of every body (granular.fe_dynamics), "
+                    f"{IMPACTOR_LABELS[imp]}, {int(sel.n_through)} elements through the "
+                    f"wall; F_16/F_1 of the peaks low-passed at {fc:g} kHz (raw "
+                    f"{float(sel.ratio_raw.sel(route='fe')):.4g}); point masses on the "
+                    f"tabulated calibration: {float(sel.ratio_lp.sel(route='tabulated')):.4g}")
+            out[f"ch4.mu16.{key}@{route}"] = {"value": val, "note": note}
+            if key == "v1":
+                out[f"ch4.t7.rt20@{route}"] = {"value": val, "note": note}
+    return out
