@@ -105,7 +105,15 @@ def test_a_second_run_in_the_same_directory_is_refused_while_the_first_finishes(
     first = _start(work, "ch1", "--cores", "1", "--forcerun", "ch1_study")
     try:
         _wait_for_a_job(work)
-        r = smk(work, "ch1", "--cores", "1", "--forcerun", "ch1_render", check=False)
+        # the first run is held (SIGSTOP to Snakemake and its job) while the second
+        # parses the workflow and tries the lock: the CI configuration's ch1 studies take
+        # a few seconds, about what a parse takes on a loaded machine, so without the
+        # hold the first run could finish and release its lock before the second asks
+        os.killpg(first.pid, signal.SIGSTOP)
+        try:
+            r = smk(work, "ch1", "--cores", "1", "--forcerun", "ch1_render", check=False)
+        finally:
+            os.killpg(first.pid, signal.SIGCONT)
         out = r.stdout + r.stderr
         assert r.returncode != 0 and "cannot be locked" in out, out[-2000:]
     finally:
