@@ -4,9 +4,10 @@
 #   reduced (default): a short chain at two speeds spanning the text's range, within
 #                      about 60 s of CPU (benchmarks/fe_dynamics_mesh.md: its measures
 #                      mesh-converged);
-#   full:              the text's 20 tubes at its four speeds, mu(16) (estimated 2 h of
-#                      CPU, benchmarks/fe_dynamics_mesh.md), selected by
-#                      snakemake fe_dynamics --cores 1 --config 'fe_dynamics={set: full}'
+#   full:              the text's 20 tubes at its four speeds, mu(16): 2.3 h of CPU in
+#                      four jobs, 1 h 18 min on two cores (benchmarks/fe_dynamics_full.md;
+#                      the switches about 5.8 h more), selected by
+#                      snakemake fe_dynamics --cores 2 --config 'fe_dynamics={set: full}'
 fe_dynamics:
   set: reduced
   chain:

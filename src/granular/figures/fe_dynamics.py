@@ -112,8 +112,9 @@ def model_error_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
             f"calibration ({ds.attrs['calibration']}). Chain: {int(ds.attrs['count'])} "
             f"tubes on a rigid wall, N = {int(ds.attrs['probe'])}" + (
                 ": F_N/F_1 is the text's mu(16) (sec. 4.1.3.1). " if _is_mu16(ds) else
-                ": with a short chain F_N/F_1 is not the text's mu(16). ") + "Raw FE peaks hold the rings' wall slaps and "
-            "are mesh-converged to about 10-20 % only (benchmarks/fe_dynamics_mesh.md). "
+                ": with a short chain F_N/F_1 is not the text's mu(16). ") +
+            "Raw FE peaks hold the rings' wall slaps and are mesh-converged to about "
+            "10-20 % only (benchmarks/fe_dynamics_mesh.md). "
             "The FE reference is known to 1 % (mesh) and 2 % (step) at 0.1 m/s, to about "
             "8 % on the low-passed peaks at 10 m/s (benchmarks/fe_dynamics_mesh.md, "
             "fe_dynamics_step.md): a smaller error there is not resolved. "
