@@ -303,7 +303,8 @@ NEW_KIND = textwrap.dedent('''
 
 def test_a_kind_added_to_the_registry_reaches_every_consumer(tmp_path):
     """Registered in a fresh interpreter (its own numba cache; one compilation of the
-    kernel, ~25 s): the time step, the energy check, the peak tracking, the reference
+    kernel and its consumers, 57-130 s on the project's 2-core machine, 186 s at load
+    4): the time step, the energy check, the peak tracking, the reference
     path (or its refusal for a state-carrying kind) and the dataset all use the new
     kinds, with no edit elsewhere."""
     variant = "stateful"  # registers a stateless and a state-carrying kind
