@@ -13,7 +13,7 @@ _FE = config["fe_dynamics"]
 # the study sees the chosen set only: editing the other set reruns nothing
 _FE_CFG = {"set": _FE["set"], "chain": _FE["chain"], **_FE["sets"][_FE["set"]]}
 # a set with `chunks` n runs its chain study as n jobs, each a share of the cases (one
-# velocity's FE runs take a quarter of an hour in the full set), merged in their order
+# velocity's two FE runs take about half an hour in the full set), merged in order
 _CHUNKS = int(_FE_CFG.pop("chunks", 1))
 if _CHUNKS > 1:
     _CHAIN = Study([{**_FE_CFG, "chunk": k, "chunks": _CHUNKS} for k in range(_CHUNKS)],
