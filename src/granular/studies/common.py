@@ -28,11 +28,49 @@ from granular.core.settings import Numerics
 from granular.core.system import System
 
 __all__ = ["ChapterScene", "n_particles", "study_block", "n_contacts", "int_list", "integer",
-           "within", "increasing", "distinct", "below", "TIMING"]
+           "within", "increasing", "distinct", "below", "join_chunks", "TIMING"]
 
 #: attribute that marks a dataset variable as a measurement of the machine (CPU or wall
 #: times): not gated, not compared between runs (tests/regression/gate.py)
 TIMING = {"nondeterministic": "timing"}
+
+
+def join_chunks(inputs, dim: str, coord: str, order_attr: str, key: str, what: str,
+                **concat) -> tuple:
+    """The chunk datasets of a split study joined along ``dim``, in the study's order.
+
+    Parameters
+    ----------
+    inputs : sequence of path
+        The chunk datasets, each a share of the study's values of ``coord``.
+    dim, coord : str
+        The dimension they are joined along and the coordinate (along it) whose values
+        name the shares.
+    order_attr : str
+        The global attribute of every chunk that lists all the study's values of
+        ``coord`` in order.
+    key, what : str
+        The error's config key and the values' name in its message.
+    **concat
+        ``compat`` and ``join`` of :func:`xarray.concat`.
+
+    Returns
+    -------
+    (xarray.Dataset, list of xarray.Dataset)
+        The joined dataset in the order of ``order_attr`` (the first chunk's
+        attributes), and the chunks, for the attributes the caller combines.
+    """
+    import xarray as xr
+
+    parts = [xr.load_dataset(p) for p in inputs]
+    if not parts:
+        raise SceneError(key, "no chunk datasets to merge")
+    order = [float(x) for x in parts[0].attrs[order_attr]]
+    ds = xr.concat(parts, dim=dim, data_vars="minimal", coords="minimal", **concat)
+    got = [float(x) for x in ds[coord].values]
+    if sorted(got) != sorted(order) or len(set(got)) != len(got):
+        raise SceneError(key, f"the chunks hold {what} {got}, not {order}")
+    return ds.isel({dim: [got.index(x) for x in order]}), parts
 
 
 @dataclass

@@ -45,6 +45,7 @@ from granular.io.progress import progress
 from granular.mechanics import box as mbox
 from granular.mechanics import cylinders as cyl
 from granular.physics import composite as C
+from granular.studies.common import join_chunks
 
 __all__ = ["tubes", "merge_tubes", "composites", "mesh_study", "KINDS"]
 
@@ -242,18 +243,10 @@ def merge_tubes(cfg: dict, materials: dict[str, Material] | None = None, inputs=
     :func:`_share`) in the family's order; check they are whole.
     Each R/t is its own mesh and solve, so the joined dataset is the one job's."""
     t0 = time.perf_counter()
-    parts = [xr.load_dataset(p) for p in inputs]
-    if not parts:
-        raise SceneError("contact_laws.chunks", "no chunk datasets to merge")
-    order = [float(x) for x in parts[0].attrs["family_r_over_t"]]
-    ds = xr.concat(parts, dim="geometry", data_vars="minimal", coords="minimal",
-                   compat="override", join="override")
-    got = [float(x) for x in ds.r_over_t.values]
-    if sorted(got) != sorted(order) or len(set(got)) != len(got):
-        raise SceneError("contact_laws.chunks", f"the chunks hold R/t {got}, not {order}")
+    ds, parts = join_chunks(inputs, "geometry", "r_over_t", "family_r_over_t",
+                            "contact_laws.chunks", "R/t", compat="override", join="override")
     # (the coordinate's strings are rebuilt: joined, they take the first part's width)
-    ds = ds.isel(geometry=[got.index(rt) for rt in order]).assign_coords(
-        geometry=[f"R/t={rt:g}" for rt in order])
+    ds = ds.assign_coords(geometry=[f"R/t={rt:g}" for rt in ds.r_over_t.values])
     ds.attrs = {k: v for k, v in parts[0].attrs.items()
                 if k not in ("chunk", "chunks", "wall_time", "elements_max")}
     ds.attrs.update({"elements_max": int(max(p.attrs["elements_max"] for p in parts)),

@@ -61,7 +61,7 @@ from granular.measures.instrument import sensor_particle_force
 from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies import ch4_hc
-from granular.studies.common import TIMING, integer
+from granular.studies.common import TIMING, integer, join_chunks
 
 __all__ = ["check_config", "chain", "fe_run", "measures", "merge_chain", "momentum_of",
            "switches", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
@@ -372,17 +372,8 @@ def merge_chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=
     stability margin, the sums of runs and links), and the scene hash is the hash of
     the chunks' hashes.
     """
-    parts = [xr.load_dataset(p) for p in inputs]
-    if not parts:
-        raise SceneError("fe_dynamics.chunks", "no chunk datasets to merge")
-    order = [float(v) for v in parts[0].attrs["cases_velocity"]]
-    ds = xr.concat(parts, dim="velocity", data_vars="minimal", coords="minimal",
-                   compat="equals", join="exact")
-    got = [float(v) for v in ds.velocity.values]
-    if sorted(got) != sorted(order) or len(set(got)) != len(got):
-        raise SceneError("fe_dynamics.chunks", f"the chunks hold velocities {got}, not "
-                                               f"{order}")
-    ds = ds.isel(velocity=[got.index(v) for v in order])
+    ds, parts = join_chunks(inputs, "velocity", "velocity", "cases_velocity",
+                            "fe_dynamics.chunks", "velocities", compat="equals", join="exact")
     attrs = {k: v for k, v in parts[0].attrs.items() if k not in ("chunk", "chunks")}
     for k, how in _MERGED_ATTRS.items():
         if k in attrs:
