@@ -49,3 +49,6 @@ fe_dynamics:
         - {velocity: 1.0, n_through: 2}
         - {velocity: 10.0, n_through: 2}
       switches: [small_strain, guide_19.10mm, guide_19.50mm, bulk_viscosity]
+      # Table 7 in FE (study `thickness`): mu(16) at the text's other wall thicknesses at
+      # 1 m/s, the PTFE sphere; R/t = 20 is the chain study's (about 12 min of CPU)
+      thickness: {r_over_t: [2, 4, 16], velocity: 1.0, n_through: 2}

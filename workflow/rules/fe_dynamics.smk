@@ -29,6 +29,11 @@ _MU16 = int(_FE_CFG["probe"]) == 16
 # any: the full set; the reduced one leaves them out for its CPU budget
 _SWITCHES = bool(_FE_CFG["switches"])
 
+# Table 7 in FE (study `thickness`: mu(16) at other wall thicknesses, the PTFE sphere)
+# where the set names its R/t: the full set; its table takes R/t = 20 from the chain
+_THICK = bool(_FE_CFG.get("thickness"))
+_VALUES = ["chain", "thickness"] if _THICK else ["chain"]
+
 target(
     "fe_dynamics",
     title="FE dynamics",
@@ -36,7 +41,9 @@ target(
     # point-mass routes use the kernel), before the many short chain studies
     priority=10,
     studies={"chain": _CHAIN,
-             **({"switches": Study(_FE_CFG, inputs=["chain"])} if _SWITCHES else {})},
+             **({"switches": Study(_FE_CFG, inputs=["chain"])} if _SWITCHES else {}),
+             **({"thickness": Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"])}
+                if _THICK else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                    subcategory="FE against DEM"),
              # the text's mu(16) where the set is its chain (the full set: 20 tubes)
@@ -44,7 +51,9 @@ target(
                                 paper=True, subcategory="FE against DEM")} if _MU16 else {})},
     tables={"model_error": Table(["chain"], func="model_error_table"),
             **({"switches": Table(["switches"], func="switches_table")} if _SWITCHES
-               else {})},
-    values=Values(["chain"]) if _MU16 else None,
+               else {}),
+            **({"thickness": Table(_VALUES, func="thickness_table", paper=True)}
+               if _THICK else {})},
+    values=Values(_VALUES) if _MU16 else None,
     paper=paper_values_of("ch4_hc") if _MU16 else None,
 )

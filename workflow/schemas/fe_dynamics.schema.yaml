@@ -22,6 +22,19 @@ definitions:
           required: [velocity, n_through]
           additionalProperties: false
       chunks: {type: integer, minimum: 1, maximum: 16}
+      # Table 7 in FE (study `thickness`): mu(16) at these R/t, one velocity
+      thickness:
+        type: object
+        properties:
+          r_over_t:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 1.5, maximum: 100}
+          velocity: {type: number, exclusiveMinimum: 0, maximum: 19.8}
+          n_through: {type: integer, minimum: 1, maximum: 6}
+        required: [r_over_t, velocity, n_through]
+        additionalProperties: false
       switches:
         type: array
         uniqueItems: true

@@ -16,7 +16,8 @@ import xarray as xr
 
 from granular.figures.plotting import plt, save, write_table
 
-__all__ = ["model_error", "model_error_table", "mu16", "switches_table", "values"]
+__all__ = ["model_error", "model_error_table", "mu16", "switches_table", "thickness_table",
+           "values"]
 
 #: the panels of the figure: (variable, label)
 PANELS = (("f1_lp", r"peak $F_1$ (low-passed)"), ("fn_lp", r"peak $F_N$ (low-passed)"),
@@ -208,16 +209,92 @@ def mu16(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Pa
     return save(fig, stem)
 
 
-def values(ds: xr.Dataset) -> dict:
+def _thickness_rows(ds: xr.Dataset, thick: xr.Dataset) -> list[dict]:
+    """Table 7's rows, R/t ascending: ``{r_over_t, fe, tabulated, power, fe_raw, cpu_fe,
+    elements, energy_error, n_through}`` from the ``thickness`` study, and the R/t of the
+    ``chain`` study (the PTFE sphere at the thickness study's velocity) where it has
+    that velocity and R/t is not among the thickness study's."""
+    def row(x: xr.Dataset, sel: dict, n_through: int) -> dict:
+        r = x.ratio_lp.sel(**sel)
+        return {"fe": float(r.sel(route="fe")), "tabulated": float(r.sel(route="tabulated")),
+                "power": float(r.sel(route="power")),
+                "fe_raw": float(x.ratio_raw.sel(**sel, route="fe")),
+                "cpu_fe": float(x.cpu_time.sel(**sel, route="fe")),
+                "elements": float(x.fe_elements.sel(**sel)),
+                "energy_error": float(x.fe_energy_error.sel(**sel)), "n_through": n_through}
+
+    rows = {float(rt): row(thick, {"r_over_t": rt}, int(thick.attrs["n_through"]))
+            for rt in thick.r_over_t.values}
+    v = float(thick.attrs["velocity"])
+    rt0 = float(ds.attrs["r_over_t"])
+    if rt0 not in rows and v in ds.velocity.values.astype(float):
+        rows[rt0] = row(ds, {"velocity": v, "impactor": "sphere"},
+                        int(ds.n_through.sel(velocity=v)))
+    return [{"r_over_t": rt, **rows[rt]} for rt in sorted(rows)]
+
+
+def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
+                    paper: dict | None = None) -> pd.DataFrame:
+    """Table 7 (Zhang sec. 4.1.3.2) rebuilt in FE: mu(16) against R/t at one velocity,
+    the PTFE sphere impactor; the text's (3D ABAQUS/Explicit) value beside the FE and
+    the point-mass routes, and the FE's cost and checks.
+
+    Parameters
+    ----------
+    ds, thick : xarray.Dataset
+        The ``chain`` study of the full set and the ``thickness`` study.
+    stem : str or Path
+        Output path without suffix.
+    paper : dict, optional
+        ``{id: {value}}`` of the Chapter 4 entries (config/paper_values.yaml).
+    """
+    out = []
+    for r in _thickness_rows(ds, thick):
+        text = ((paper or {}).get(f"ch4.t7.rt{r['r_over_t']:g}") or {}).get("value")
+        t = np.nan if text is None else float(text)
+        out.append({"R/t": r["r_over_t"], "text mu(16)": t, "FE mu(16)": r["fe"],
+                    "FE vs text": r["fe"] / t - 1.0,
+                    "point masses, tabulated": r["tabulated"],
+                    "tabulated vs text": r["tabulated"] / t - 1.0,
+                    "point masses, power law": r["power"], "FE raw": r["fe_raw"],
+                    "FE CPU (s)": r["cpu_fe"], "FE elements": r["elements"],
+                    "FE elements through wall": r["n_through"],
+                    "FE energy error": r["energy_error"]})
+    a = thick.attrs
+    note = (f"mu(16) = F_16 / F_1 of {int(a['count'])} tubes, M/m = {a['mass_ratio']:g}, "
+            f"{a['velocity']:g} m/s, struck by the {a['sphere']}; peaks low-passed at "
+            f"{a['lowpass'] / 1e3:g} kHz (FE raw: unfiltered). FE: plane-strain six-node "
+            f"triangles of every tube (granular.fe_dynamics), the sphere on the 3D "
+            f"sphere-cylinder law spread over the tube's length; point masses on the "
+            f"static calibration ({a['calibration']}). The R/t = "
+            f"{ds.attrs['r_over_t']:g} row is the chain study's. vs text: relative to "
+            f"the text's Table 7 (3D ABAQUS/Explicit). CPU times are this machine's.")
+    return write_table(pd.DataFrame(out), stem, note, floatfmt=".4g")
+
+
+def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
     """Routes ``@fe`` (the PTFE sphere, the text's impactor) and ``@fe_tube_impactor`` of
     the text's mu(16) ids (sec. 4.1.3.1, Table 7's R/t = 20 at 1 m/s): the low-passed
     F_16 / F_1 of the FE, where the dataset is the text's chain (the full set); none
-    for a shorter chain, whose F_N / F_1 is another quantity."""
+    for a shorter chain, whose F_N / F_1 is another quantity. With the ``thickness``
+    study (``thick``), Table 7's other R/t by the route ``@fe``."""
     from granular.figures.ch4_hc import MU16_KEYS
 
     if not _is_mu16(ds):
         return {}
     out: dict = {}
+    if thick is not None and int(thick.attrs["count"]) == 20 and int(
+            thick.attrs["probe"]) == 16 and float(thick.attrs["velocity"]) == 1.0:
+        for r in _thickness_rows(ds, thick):
+            if r["r_over_t"] == float(ds.attrs["r_over_t"]):
+                continue  # the chain's own R/t: below, with its impactors
+            out[f"ch4.t7.rt{r['r_over_t']:g}@fe"] = {
+                "value": r["fe"],
+                "note": (f"plane-strain FE of every body (granular.fe_dynamics), PTFE "
+                         f"sphere impactor, {r['n_through']} elements through the wall; "
+                         f"F_16/F_1 of the peaks low-passed at {ds.attrs['lowpass'] / 1e3:g}"
+                         f" kHz (raw {r['fe_raw']:.4g}); point masses on the tabulated "
+                         f"calibration: {r['tabulated']:.4g}")}
     fc = ds.attrs["lowpass"] / 1e3
     for imp, route in (("sphere", "fe"), ("tube", "fe_tube_impactor")):
         for x in ds.velocity.values.astype(float):

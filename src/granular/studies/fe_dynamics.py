@@ -58,13 +58,14 @@ from granular.base.materials import Material, load_materials
 from granular.fe_dynamics.ch4 import hc_chain, lowpass, sphere_striker
 from granular.io.dataset import study_attrs
 from granular.measures.instrument import sensor_particle_force
+from granular.mechanics.calibrated import geometry_of
 from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies import ch4_hc
 from granular.studies.common import TIMING, integer, join_chunks
 
 __all__ = ["check_config", "chain", "fe_run", "measures", "merge_chain", "momentum_of",
-           "switches", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
+           "switches", "thickness", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
 
 IMPACTORS = ("tube", "sphere")
 #: the FE first, then the DEM routes (the calibration's two forms, ch4_hc.FORMS)
@@ -550,5 +551,122 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         "count": count, "probe": probe, "set": str(cfg.get("set", "")),
         "chain_dataset": str(inputs[0]), "Conventions": base.attrs.get("Conventions", ""),
         "references": base.attrs.get("references", ""),
+    })
+    return ds
+
+
+def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
+              ) -> xr.Dataset:
+    """Table 7 (Zhang sec. 4.1.3.2) in FE: mu(16) of the chain at each wall thickness of
+    ``cfg["thickness"]["r_over_t"]`` at ``velocity``, struck by the PTFE sphere (the
+    text's FE impactor), the FE beside the point-mass routes on the same calibration.
+
+    The chain's own R/t (the ``chain`` study's, 20) is not rerun here: the table of
+    :func:`granular.figures.fe_dynamics.thickness_table` takes it from that study.
+
+    Parameters
+    ----------
+    cfg : dict
+        The set (``count``, ``probe``, ``duration``, ``thickness: {r_over_t: [...],
+        velocity, n_through}``) with the ``chain`` block.
+    materials : dict, optional
+        Material table.
+    inputs : sequence of str
+        The tube calibration dataset (results/contact_laws/tubes_al6061.nc), which must
+        hold every R/t.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dimensions ``r_over_t`` and ``route`` (:data:`ROUTES`), ``dem_route``: the
+        quantities of :data:`QUANTITIES`, the DEM routes' model error against the FE,
+        the CPU time, and the FE's step, steps, elements and energy error.
+    """
+    cal, table, sc, count, probe, duration, fc, frac = _setup(
+        cfg, materials, inputs, "the tube calibration dataset "
+                                "(results/contact_laws/tubes_al6061.nc)")
+    th = cfg["thickness"]
+    rts = [float(x) for x in th["r_over_t"]]
+    v, n_through = float(th["velocity"]), int(th["n_through"])
+    mat = table[sc["material"]]
+    for rt in rts:  # before any run: a missing R/t is refused at once
+        geometry_of(cal, rt)
+    nt, nr = len(rts), len(ROUTES)
+    q = {name: np.full((nt, nr), np.nan) for name, _, _ in QUANTITIES}
+    cpu = np.full((nt, nr), np.nan)
+    fe_vars = {k: np.full(nt, np.nan) for k in ("dt", "steps", "elements", "energy_error",
+                                                  "stability_safety", "patch")}
+    dem_results, hashes = [], []
+    _warm_up(sc, mat, cal, table)
+    block = _chain_block(sc, "sphere")
+    for it, rt in enumerate(rts):
+        sc_t = {**sc, "r_over_t": rt}
+        for ir, route in enumerate(ROUTES):
+            t0 = time.process_time()
+            if route == "fe":
+                res = fe_run(sc_t, table, count, v, n_through, duration, "sphere")
+                tt, F, info = res.t, res.contact_force, res.info
+                for k in ("dt", "steps", "elements", "energy_error"):
+                    fe_vars[k][it] = float(info[k])
+                fe_vars["stability_safety"][it] = float(info["safety"])
+                fe_vars["patch"][it] = float(info["striker_patch"])
+                hashes.append(hashlib.sha256(json.dumps(
+                    {"fe": info, "r_over_t": rt}, sort_keys=True, default=str
+                ).encode()).hexdigest())
+            else:
+                raw, _m = ch4_hc.chain_scene(cal, block, mat, rt, count, v,
+                                             float(sc["mass_ratio"]), route, duration,
+                                             materials=table)
+                s = build_scene(raw, table)
+                r = run(s.system, s.duration, s.record, s.numerics)
+                dem_results.append(r)
+                hashes.append(s.hash)
+                tt, F = r.time, r.contact_force[:, :count + 1]
+            cpu[it, ir] = time.process_time() - t0
+            for name, val in measures(tt, F, probe, fc, frac,
+                                      momentum_of(sc_t, table, v)).items():
+                q[name][it, ir] = val
+    coords = {
+        "r_over_t": ("r_over_t", rts, {"units": "1", "long_name": "tube radius over wall "
+                                                                  "thickness"}),
+        "route": ("route", list(ROUTES), {"units": "1", "long_name": "model: fe (plane-strain "
+                  "FE of every body) or a point-mass route on the static calibration"}),
+        "dem_route": ("dem_route", list(ROUTES[1:]), {"units": "1", "long_name":
+                      "point-mass route on the static calibration"}),
+    }
+    data = {}
+    for name, units, long_name in QUANTITIES:
+        lname = long_name.replace("low-passed", f"low-passed at {fc:g} Hz")
+        data[name] = (("r_over_t", "route"), q[name], {"units": units, "long_name": lname})
+        fe = q[name][:, :1]
+        data[f"err_{name}"] = (("r_over_t", "dem_route"), (q[name][:, 1:] - fe) / fe,
+                               {"units": "1", "long_name": f"model error (DEM - FE) / FE of: "
+                                                          f"{lname}"})
+    data["cpu_time"] = (("r_over_t", "route"), cpu,
+                        {"units": "s", "long_name": "CPU time of the run (process time; FE: "
+                                                    "mesh, assembly and run)", **TIMING})
+    for k, (units, long_name) in {
+            "dt": ("s", "FE time step"), "steps": ("1", "FE steps"),
+            "elements": ("1", "FE elements (six-node triangles) of the chain"),
+            "energy_error": ("1", "FE energy balance error max |E(t) - E(0)| / E(0)"),
+            "stability_safety": ("1", "FE step over the element-frequency stable bound"),
+            "patch": ("m", "half-width of the sphere striker's loaded patch")}.items():
+        data[f"fe_{k}"] = (("r_over_t",), fe_vars[k], {"units": units, "long_name": long_name})
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update(study_attrs(dem_results, hashes, "fe_dynamics thickness"))
+    ds.attrs.update({
+        "set": str(cfg.get("set", "")), "count": count, "probe": probe,
+        "duration": duration, "velocity": v, "n_through": n_through,
+        "mass_ratio": float(sc["mass_ratio"]), "lowpass": fc, "arrival_fraction": frac,
+        "h_contact": float(sc["mesh"]["h_contact"]), "grading": float(sc["mesh"]["grading"]),
+        "calibration": str(inputs[0]),
+        "sphere": ch4_hc.impactor_label(block["impactor"]),
+        "dem_energy_error": float(ds.attrs["energy_error"]),
+        "fe_energy_error_max": float(np.nanmax(fe_vars["energy_error"])),
+        "fe_energy_tolerance": 1e-4,
+        "model": "FE: plane-strain six-node triangles, total Lagrangian, explicit central "
+                 "differences, smoothed-penalty contact (granular.fe_dynamics), struck by "
+                 "the PTFE sphere on the 3D sphere-cylinder law spread over the tube's "
+                 "length; DEM: point masses on the static plane-strain calibration (ch4_hc)",
     })
     return ds
