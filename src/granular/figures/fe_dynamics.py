@@ -210,26 +210,42 @@ def mu16(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Pa
 
 
 def _thickness_rows(ds: xr.Dataset, thick: xr.Dataset) -> list[dict]:
-    """Table 7's rows, R/t ascending: ``{r_over_t, fe, tabulated, power, fe_raw, cpu_fe,
-    elements, energy_error, n_through}`` from the ``thickness`` study, and the R/t of the
-    ``chain`` study (the PTFE sphere at the thickness study's velocity) where it has
-    that velocity and R/t is not among the thickness study's."""
-    def row(x: xr.Dataset, sel: dict, n_through: int) -> dict:
-        r = x.ratio_lp.sel(**sel)
-        return {"fe": float(r.sel(route="fe")), "tabulated": float(r.sel(route="tabulated")),
-                "power": float(r.sel(route="power")),
-                "fe_raw": float(x.ratio_raw.sel(**sel, route="fe")),
-                "cpu_fe": float(x.cpu_time.sel(**sel, route="fe")),
-                "elements": float(x.fe_elements.sel(**sel)),
-                "energy_error": float(x.fe_energy_error.sel(**sel)), "n_through": n_through}
+    """Table 7's rows, R/t ascending: per route (``fe``, ``tabulated``, ``power``) mu(16)
+    as the first-hump peaks' ratio (``<route>``) and as the run maxima's (``<route>_max``),
+    both low-passed; ``fe_raw``, ``cpu_fe``, ``elements``, ``energy_error``,
+    ``n_through``. From the ``thickness`` study, and the R/t of the ``chain`` study (the
+    PTFE sphere at the thickness study's velocity; its first humps from its stored
+    low-passed forces) where it has that velocity and R/t is not among the thickness
+    study's."""
+    from granular.measures.humps import first_hump
 
-    rows = {float(rt): row(thick, {"r_over_t": rt}, int(thick.attrs["n_through"]))
-            for rt in thick.r_over_t.values}
-    v = float(thick.attrs["velocity"])
-    rt0 = float(ds.attrs["r_over_t"])
+    routes = [str(r) for r in thick.route.values]
+    rows = {}
+    for rt in thick.r_over_t.values.astype(float):
+        x = thick.sel(r_over_t=rt)
+        rows[rt] = {**{r: float(x.ratio_hump.sel(route=r)) for r in routes},
+                    **{f"{r}_max": float(x.ratio_lp.sel(route=r)) for r in routes},
+                    "fe_raw": float(x.ratio_raw.sel(route="fe")),
+                    "cpu_fe": float(x.cpu_time.sel(route="fe")),
+                    "elements": float(x.fe_elements), "energy_error": float(x.fe_energy_error),
+                    "n_through": int(thick.attrs["n_through"])}
+    v, thr = float(thick.attrs["velocity"]), float(thick.attrs["hump_threshold"])
+    rt0, probe = float(ds.attrs["r_over_t"]), int(ds.attrs["probe"])
     if rt0 not in rows and v in ds.velocity.values.astype(float):
-        rows[rt0] = row(ds, {"velocity": v, "impactor": "sphere"},
-                        int(ds.n_through.sel(velocity=v)))
+        x = ds.sel(velocity=v, impactor="sphere")
+        t = x.time.values
+        row = {}
+        for r in routes:
+            f = x.force_lp.sel(route=r).values
+            ok = np.isfinite(f[:, 0])
+            row[r] = (first_hump(t[ok], f[ok, probe - 1], thr).peak
+                      / first_hump(t[ok], f[ok, 0], thr).peak)
+            row[f"{r}_max"] = float(x.ratio_lp.sel(route=r))
+        rows[rt0] = {**row, "fe_raw": float(x.ratio_raw.sel(route="fe")),
+                     "cpu_fe": float(x.cpu_time.sel(route="fe")),
+                     "elements": float(x.fe_elements),
+                     "energy_error": float(x.fe_energy_error),
+                     "n_through": int(x.n_through)}
     return [{"r_over_t": rt, **rows[rt]} for rt in sorted(rows)]
 
 
@@ -252,18 +268,24 @@ def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
     for r in _thickness_rows(ds, thick):
         text = ((paper or {}).get(f"ch4.t7.rt{r['r_over_t']:g}") or {}).get("value")
         t = np.nan if text is None else float(text)
-        out.append({"R/t": r["r_over_t"], "text mu(16)": t, "FE mu(16)": r["fe"],
+        out.append({"R/t": r["r_over_t"], "text mu(16)": t, "FE": r["fe"],
                     "FE vs text": r["fe"] / t - 1.0,
                     "point masses, tabulated": r["tabulated"],
                     "tabulated vs text": r["tabulated"] / t - 1.0,
-                    "point masses, power law": r["power"], "FE raw": r["fe_raw"],
+                    "point masses, power law": r["power"],
+                    "FE, run maxima": r["fe_max"],
+                    "tabulated, run maxima": r["tabulated_max"], "FE raw maxima": r["fe_raw"],
                     "FE CPU (s)": r["cpu_fe"], "FE elements": r["elements"],
                     "FE elements through wall": r["n_through"],
                     "FE energy error": r["energy_error"]})
     a = thick.attrs
     note = (f"mu(16) = F_16 / F_1 of {int(a['count'])} tubes, M/m = {a['mass_ratio']:g}, "
-            f"{a['velocity']:g} m/s, struck by the {a['sphere']}; peaks low-passed at "
-            f"{a['lowpass'] / 1e3:g} kHz (FE raw: unfiltered). FE: plane-strain six-node "
+            f"{a['velocity']:g} m/s, struck by the {a['sphere']}; forces low-passed at "
+            f"{a['lowpass'] / 1e3:g} kHz; FE, tabulated, power law: the peaks of the first "
+            f"humps above {a['hump_threshold']:g} of each record's maximum (ch4_hc's "
+            f"reading of Table 7); run maxima: the largest values of the "
+            f"{a['duration'] * 1e3:g} ms run (at R/t 2-4 the wall's reflection reaches "
+            f"tube 16 within it); FE raw maxima: unfiltered. FE: plane-strain six-node "
             f"triangles of every tube (granular.fe_dynamics), the sphere on the 3D "
             f"sphere-cylinder law spread over the tube's length; point masses on the "
             f"static calibration ({a['calibration']}). The R/t = "
@@ -286,15 +308,16 @@ def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
     if thick is not None and int(thick.attrs["count"]) == 20 and int(
             thick.attrs["probe"]) == 16 and float(thick.attrs["velocity"]) == 1.0:
         for r in _thickness_rows(ds, thick):
-            if r["r_over_t"] == float(ds.attrs["r_over_t"]):
-                continue  # the chain's own R/t: below, with its impactors
+            if r["r_over_t"] == float(ds.attrs["r_over_t"]) or not np.isfinite(r["fe"]):
+                continue  # the chain's own R/t (below, with its impactors); a cut hump
             out[f"ch4.t7.rt{r['r_over_t']:g}@fe"] = {
                 "value": r["fe"],
                 "note": (f"plane-strain FE of every body (granular.fe_dynamics), PTFE "
                          f"sphere impactor, {r['n_through']} elements through the wall; "
-                         f"F_16/F_1 of the peaks low-passed at {ds.attrs['lowpass'] / 1e3:g}"
-                         f" kHz (raw {r['fe_raw']:.4g}); point masses on the tabulated "
-                         f"calibration: {r['tabulated']:.4g}")}
+                         f"F_16/F_1 of the first humps low-passed at "
+                         f"{ds.attrs['lowpass'] / 1e3:g} kHz (run maxima {r['fe_max']:.4g});"
+                         f" point masses on the tabulated calibration, the same reading: "
+                         f"{r['tabulated']:.4g}")}
     fc = ds.attrs["lowpass"] / 1e3
     for imp, route in (("sphere", "fe"), ("tube", "fe_tube_impactor")):
         for x in ds.velocity.values.astype(float):

@@ -57,6 +57,7 @@ from granular.base.errors import SceneError
 from granular.base.materials import Material, load_materials
 from granular.fe_dynamics.ch4 import hc_chain, lowpass, sphere_striker
 from granular.io.dataset import study_attrs
+from granular.measures.humps import first_hump
 from granular.measures.instrument import sensor_particle_force
 from granular.mechanics.calibrated import geometry_of
 from granular.numerics.integrate import run
@@ -65,7 +66,8 @@ from granular.studies import ch4_hc
 from granular.studies.common import TIMING, integer, join_chunks
 
 __all__ = ["check_config", "chain", "fe_run", "measures", "merge_chain", "momentum_of",
-           "switches", "thickness", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
+           "switches", "thickness", "hump_measures", "HUMP_QUANTITIES", "IMPACTORS",
+           "QUANTITIES", "ROUTES", "SWITCHES"]
 
 IMPACTORS = ("tube", "sphere")
 #: the FE first, then the DEM routes (the calibration's two forms, ch4_hc.FORMS)
@@ -162,6 +164,33 @@ def measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
         np.interp(target, [imp[k - 1], imp[k]], [t[k - 1], t[k]]))
     return {"f1_lp": f1, "fn_lp": fn, "ratio_lp": fn / f1, "t_arrival": t_arr,
             "f1_raw": r1, "fn_raw": rn, "ratio_raw": rn / r1}
+
+
+#: the first-hump reading of the thickness study (ch4_hc's reading of Table 7): the
+#: incident pulse's peak, before a reflection from the wall can exceed it
+HUMP_QUANTITIES = (
+    ("f1_hump", "N", "first-hump peak particle force of tube 1, low-passed"),
+    ("fn_hump", "N", "first-hump peak particle force of tube N, low-passed"),
+    ("ratio_hump", "1", "F_N / F_1, first-hump peaks, low-passed"),
+)
+
+
+def hump_measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
+                  fraction: float) -> dict[str, float]:
+    """The first-hump peaks of tubes 1 and N (:func:`granular.measures.humps.first_hump`
+    above ``fraction`` of each record's maximum) of the particle forces low-passed at
+    ``fc`` [Hz], and their ratio: ``{name: value}`` for :data:`HUMP_QUANTITIES`. Arrays
+    as in :func:`measures`; NaN where a hump is cut by the end of the record."""
+    lp = lowpass(t, sensor_particle_force(contact_force[:, :-1], contact_force[:, 1:]), fc)
+
+    def peak(y: np.ndarray) -> float:
+        try:
+            return first_hump(t, y, fraction).peak
+        except ValueError:  # its maximum is the record's last sample: not a reading
+            return float("nan")
+
+    f1, fn = peak(lp[:, 0]), peak(lp[:, probe - 1])
+    return {"f1_hump": f1, "fn_hump": fn, "ratio_hump": fn / f1}
 
 
 def momentum_of(sc: dict, table: dict[str, Material], v: float) -> float:
@@ -591,12 +620,14 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     mat = table[sc["material"]]
     for rt in rts:  # before any run: a missing R/t is refused at once
         geometry_of(cal, rt)
+    thr = float(th["hump_threshold"])
     nt, nr = len(rts), len(ROUTES)
-    q = {name: np.full((nt, nr), np.nan) for name, _, _ in QUANTITIES}
+    q = {name: np.full((nt, nr), np.nan) for name, _, _ in QUANTITIES + HUMP_QUANTITIES}
     cpu = np.full((nt, nr), np.nan)
     fe_vars = {k: np.full(nt, np.nan) for k in ("dt", "steps", "elements", "energy_error",
                                                   "stability_safety", "patch")}
     dem_results, hashes = [], []
+    series, t_series = None, None
     _warm_up(sc, mat, cal, table)
     block = _chain_block(sc, "sphere")
     for it, rt in enumerate(rts):
@@ -626,6 +657,16 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
             for name, val in measures(tt, F, probe, fc, frac,
                                       momentum_of(sc_t, table, v)).items():
                 q[name][it, ir] = val
+            for name, val in hump_measures(tt, F, probe, fc, thr).items():
+                q[name][it, ir] = val
+            # the low-passed particle forces, on the routes' common record times (the
+            # renderer reads any other reading from them)
+            lp = lowpass(tt, sensor_particle_force(F[:, :-1], F[:, 1:]), fc)
+            if series is None:
+                series = np.full((nt, nr, tt.size, count), np.nan)
+                t_series = tt
+            n = min(tt.size, series.shape[2])
+            series[it, ir, :n] = lp[:n]
     coords = {
         "r_over_t": ("r_over_t", rts, {"units": "1", "long_name": "tube radius over wall "
                                                                   "thickness"}),
@@ -633,9 +674,13 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                   "FE of every body) or a point-mass route on the static calibration"}),
         "dem_route": ("dem_route", list(ROUTES[1:]), {"units": "1", "long_name":
                       "point-mass route on the static calibration"}),
+        "time": ("time", t_series, {"units": "s", "long_name": "time since impact"}),
+        "particle": ("particle", np.arange(1, count + 1),
+                     {"units": "1", "long_name": "tube number from the impactor"}),
     }
-    data = {}
-    for name, units, long_name in QUANTITIES:
+    data = {"force_lp": (("r_over_t", "route", "time", "particle"), series,
+                         {"units": "N", "long_name": f"particle force low-passed at {fc:g} Hz"})}
+    for name, units, long_name in QUANTITIES + HUMP_QUANTITIES:
         lname = long_name.replace("low-passed", f"low-passed at {fc:g} Hz")
         data[name] = (("r_over_t", "route"), q[name], {"units": units, "long_name": lname})
         fe = q[name][:, :1]
@@ -656,7 +701,7 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     ds.attrs.update(study_attrs(dem_results, hashes, "fe_dynamics thickness"))
     ds.attrs.update({
         "set": str(cfg.get("set", "")), "count": count, "probe": probe,
-        "duration": duration, "velocity": v, "n_through": n_through,
+        "duration": duration, "velocity": v, "n_through": n_through, "hump_threshold": thr,
         "mass_ratio": float(sc["mass_ratio"]), "lowpass": fc, "arrival_fraction": frac,
         "h_contact": float(sc["mesh"]["h_contact"]), "grading": float(sc["mesh"]["grading"]),
         "calibration": str(inputs[0]),
