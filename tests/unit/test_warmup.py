@@ -15,3 +15,20 @@ def test_warmup_runs_each_path_and_writes_its_flag(tmp_path):
                      "Hertz chain, order 4", "batch", "mixed kinds", "layered chain",
                      "lantern chain", "total"]
     assert not list(flag.parent.glob(".*.tmp"))
+
+
+def test_the_other_half_compiles_the_fe_and_reference_code(tmp_path):
+    """``--others``: the FE calibrations' assembly, the elastodynamic FE kernel and the
+    scipy reference's force call each end up compiled (the test suite's start runs it
+    beside the kernel's half)."""
+    from granular.fe_dynamics import kernels
+    from granular.mechanics import fem
+    from granular.numerics import kernel
+
+    flag = tmp_path / "others.txt"
+    assert warmup.main(["--others", str(flag)]) == 0
+    names = [ln.split(":")[0] for ln in flag.read_text().splitlines()[1:]]
+    assert names == ["FE calibration", "FE chain, tube", "FE chain, sphere",
+                     "scipy reference", "total"]
+    for fn in (fem._svk_kernel, kernels.advance, kernel.link_forces):
+        assert fn.signatures, fn
