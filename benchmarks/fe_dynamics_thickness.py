@@ -23,12 +23,12 @@ from pathlib import Path
 import yaml
 
 from granular.base.materials import load_materials
-from granular.studies.fe_dynamics import fe_run, measures, momentum_of
+from granular.studies.fe_dynamics import fe_run, hump_measures, measures, momentum_of
 
 REPO = Path(__file__).resolve().parents[1]
 #: (elements through the wall, h_contact [m], grading)
 MESHES = {"study": (2, 4.0e-4, 0.5), "fine": (3, 1.6e-4, 0.4)}
-QUANT = ("f1_lp", "fn_lp", "ratio_lp", "t_arrival", "f1_raw", "fn_raw")
+QUANT = ("f1_lp", "fn_lp", "ratio_lp", "ratio_hump", "t_arrival", "f1_raw", "fn_raw")
 COUNT = 4
 
 
@@ -54,6 +54,8 @@ def main(argv: list[str] | None = None) -> None:
             cpu = time.process_time() - t0
             m = measures(r.t, r.contact_force, COUNT, float(sc["lowpass"]),
                          float(sc["arrival_fraction"]), momentum_of(sc_t, table, v))
+            m.update(hump_measures(r.t, r.contact_force, COUNT, float(sc["lowpass"]),
+                                   float(th["hump_threshold"])))
             res[name] = (m, r.info, cpu)
             print(rt, name, f"{cpu:.1f} s", {k: round(m[k], 6) for k in QUANT}, flush=True)
         ref = res["fine"][0]
@@ -77,15 +79,16 @@ def main(argv: list[str] | None = None) -> None:
         f"benchmarks/fe_dynamics_thickness.py on {_dt.date.today()}.",
         "",
         "| R/t | mesh | elements | dt [ns] | steps | energy err | F_1 LP [N] | F_N LP [N] "
-        "| F_N/F_1 LP | t_arr [us] | F_N/F_1 raw | d F_1 LP | d F_N LP | d ratio LP | "
-        "d t_arr | d F_1 raw | d F_N raw | CPU [s] |",
-        "|---" * 18 + "|",
+        "| F_N/F_1 LP | F_N/F_1 first hump | t_arr [us] | F_N/F_1 raw | d F_1 LP | "
+        "d F_N LP | d ratio LP | d ratio hump | d t_arr | d F_1 raw | d F_N raw | CPU [s] |",
+        "|---" * 20 + "|",
     ]
     for rt, name, info, cpu, m, d in rows:
         lines.append(
             f"| {rt:g} | {name} | {int(info['elements'])} | {1e9 * info['dt']:.3g} | "
             f"{int(info['steps'])} | {info['energy_error']:.1e} | {m['f1_lp']:.4g} | "
-            f"{m['fn_lp']:.4g} | {m['ratio_lp']:.4f} | {1e6 * m['t_arrival']:.1f} | "
+            f"{m['fn_lp']:.4g} | {m['ratio_lp']:.4f} | {m['ratio_hump']:.4f} | "
+            f"{1e6 * m['t_arrival']:.1f} | "
             f"{m['ratio_raw']:.4f} | "
             + " | ".join(f"{100 * d[k]:+.1f} %" for k in QUANT) + f" | {cpu:.1f} |")
     args.out.write_text("\n".join(lines) + "\n")

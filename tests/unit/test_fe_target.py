@@ -243,3 +243,55 @@ def test_values_are_the_text_mu16_only_on_its_chain(chain_ds, tmp_path):
         chain_ds.ratio_lp.sel(velocity=0.1, impactor="tube", route="fe"))
     paths = F.mu16(ds, tmp_path / "mu16", paper={"ch4.mu16.v0.1": {"value": 0.755}})
     assert all(p.stat().st_size > 0 for p in paths)
+
+
+def test_first_hump_is_the_incident_pulse_not_the_reflection():
+    """Tube N's record holds the incident pulse and, later, a larger one (the wall's
+    reflection): the first-hump reading takes the incident peak (to 0.1 % after the
+    low-pass), the run maximum the larger one; a hump cut by the record's end is NaN."""
+    t = np.arange(0.0, 1e-3, 0.5e-6)
+    w = 40e-6
+
+    def g(t0: float, a: float) -> np.ndarray:
+        return a * np.exp(-0.5 * ((t - t0) / w) ** 2)
+
+    # contacts impactor-1, 1-2, 2-wall; particle 2 sees 1.0 at 400 us, then 1.6 at 750 us
+    F = np.column_stack([g(200e-6, 1.0), g(400e-6, 1.0) + g(750e-6, 1.6),
+                         g(400e-6, 1.0) + g(750e-6, 1.6)])
+    h = FD.hump_measures(t, F, 2, 20e3, 0.2)
+    assert h["f1_hump"] == pytest.approx(0.5, rel=1e-3)
+    assert h["fn_hump"] == pytest.approx(1.0, rel=1e-3)
+    assert FD.measures(t, F, 2, 20e3, 0.5, 1.0)["fn_lp"] == pytest.approx(1.6, rel=1e-3)
+    # tube 2's only pulse still rising when the record ends at 850 us
+    Fc = np.column_stack([g(200e-6, 1.0), g(900e-6, 1.0), g(900e-6, 1.0)])[:1700]
+    cut = FD.hump_measures(t[:1700], Fc, 2, 20e3, 0.2)
+    assert cut["f1_hump"] == pytest.approx(0.5, rel=1e-3)
+    assert math.isnan(cut["fn_hump"]) and math.isnan(cut["ratio_hump"])
+
+
+def test_thickness_study_reruns_the_chain_study_bitwise(chain_ds, cal_path, tmp_path):
+    """The thickness study (Table 7 in FE) at the chain's own R/t, velocity and mesh is
+    the chain study's PTFE-sphere runs: every route's measures equal to the last bit.
+    Its first-hump ratio is at most the run maxima's; an R/t the calibration lacks is
+    refused before any run, naming the key. The table puts the chain's R/t once, and
+    the paper rows @fe come only with the text's chain at 1 m/s."""
+    from granular.figures import fe_dynamics as F
+
+    cfg = {**_ci_cfg(), "thickness": {"r_over_t": [20], "velocity": 0.1, "n_through": 1,
+                                      "hump_threshold": 0.2}}
+    th = FD.thickness(cfg, inputs=[str(cal_path)])
+    for name, _, _ in FD.QUANTITIES:
+        np.testing.assert_array_equal(
+            th[name].sel(r_over_t=20.0).values,
+            chain_ds[name].sel(velocity=0.1, impactor="sphere").values, err_msg=name)
+    assert (th.ratio_hump <= th.ratio_lp * (1 + 1e-12)).all()
+    assert th.attrs["fe_energy_error_max"] < 1e-4
+    with pytest.raises(SceneError, match=r"sets\.reduced\.thickness\.r_over_t.*R/t = 7"):
+        FD.thickness({**cfg, "thickness": {**cfg["thickness"], "r_over_t": [20, 7]}},
+                     inputs=[str(cal_path)])
+    df = F.thickness_table(chain_ds, th, tmp_path / "t7",
+                           paper={"ch4.t7.rt20": {"value": 0.6208}})
+    assert df["R/t"].tolist() == [20.0]
+    assert df["FE vs text"].iloc[0] == pytest.approx(
+        float(th.ratio_hump.sel(r_over_t=20.0, route="fe")) / 0.6208 - 1, rel=1e-12)
+    assert F.values(chain_ds, th) == {}  # a 2-tube chain: not Table 7

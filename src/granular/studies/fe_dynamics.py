@@ -619,7 +619,11 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     v, n_through = float(th["velocity"]), int(th["n_through"])
     mat = table[sc["material"]]
     for rt in rts:  # before any run: a missing R/t is refused at once
-        geometry_of(cal, rt)
+        try:
+            geometry_of(cal, rt)
+        except KeyError as exc:
+            raise SceneError(f"sets.{cfg.get('set', '')}.thickness.r_over_t",
+                             f"{exc.args[0]} ({inputs[0]})") from None
     thr = float(th["hump_threshold"])
     nt, nr = len(rts), len(ROUTES)
     q = {name: np.full((nt, nr), np.nan) for name, _, _ in QUANTITIES + HUMP_QUANTITIES}
