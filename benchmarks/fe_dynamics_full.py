@@ -5,10 +5,11 @@ Reads what the pipeline wrote for the full set,
     snakemake fe_dynamics --cores 2 --config 'fe_dynamics={set: full}'
 
 (the chain study's merged dataset results/fe_dynamics/chain.nc and its chunk jobs'
-Snakemake benchmark files), and writes benchmarks/fe_dynamics_full.md: mu(16) =
+Snakemake benchmark files; the thickness study's results/fe_dynamics/thickness.nc and
+its table where they exist), and writes benchmarks/fe_dynamics_full.md: mu(16) =
 F_16 / F_1 of every route beside the text (config/paper_values.yaml), the FE's
-energy errors and steps, and the CPU and wall time of each chunk job. It runs no
-simulation.
+energy errors and steps, the CPU and wall time of each job, and Table 7 in FE. It
+runs no simulation.
 
     PYTHONPATH=src python benchmarks/fe_dynamics_full.py [--results DIR]
 """
@@ -61,7 +62,8 @@ def main(argv: list[str] | None = None) -> None:
             rows.append(row)
     mu = pd.DataFrame(rows)
     jobs = []
-    for p in sorted((args.results / "benchmarks" / "fe_dynamics_chunk").glob("*.tsv")):
+    for p in [*sorted((args.results / "benchmarks" / "fe_dynamics_chunk").glob("*.tsv")),
+              *sorted((args.results / "benchmarks" / "fe_dynamics_study").glob("*.tsv"))]:
         b = pd.read_csv(p, sep="\t").iloc[0]
         jobs.append({"job": p.stem, "wall (s)": float(b["s"]),
                      "CPU (s)": float(b["cpu_time"]), "max RSS (MB)": float(b["max_rss"])})
@@ -81,11 +83,16 @@ def main(argv: list[str] | None = None) -> None:
         "",
         mu.to_markdown(index=False, floatfmt=".4g"),
         "",
-        "Chunk jobs (one per velocity; Snakemake's benchmark files):",
+        "Jobs (the chain study's chunks, one per velocity, and the other studies; "
+        "Snakemake's benchmark files):",
         "",
         jb.to_markdown(index=False, floatfmt=".1f") if len(jb) else "(none found)",
         "",
     ]
+    t7 = args.results / "tables" / "fe_dynamics" / "thickness.md"
+    if t7.is_file():
+        text += ["## Table 7 in FE (the thickness study; the pipeline's table)", "",
+                 t7.read_text(), ""]
     args.out.write_text("\n".join(text))
     print(args.out.read_text())
 

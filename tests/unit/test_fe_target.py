@@ -272,7 +272,7 @@ def test_first_hump_is_the_incident_pulse_not_the_reflection():
 def test_thickness_study_reruns_the_chain_study_bitwise(chain_ds, cal_path, tmp_path):
     """The thickness study (Table 7 in FE) at the chain's own R/t, velocity and mesh is
     the chain study's PTFE-sphere runs: every route's measures equal to the last bit.
-    Its first-hump ratio is at most the run maxima's; an R/t the calibration lacks is
+    Its first-hump peaks are at most the run maxima; an R/t the calibration lacks is
     refused before any run, naming the key. The table puts the chain's R/t once, and
     the paper rows @fe come only with the text's chain at 1 m/s."""
     from granular.figures import fe_dynamics as F
@@ -284,7 +284,9 @@ def test_thickness_study_reruns_the_chain_study_bitwise(chain_ds, cal_path, tmp_
         np.testing.assert_array_equal(
             th[name].sel(r_over_t=20.0).values,
             chain_ds[name].sel(velocity=0.1, impactor="sphere").values, err_msg=name)
-    assert (th.ratio_hump <= th.ratio_lp * (1 + 1e-12)).all()
+    # a first hump's peak is at most the run's maximum (the parabola's refinement aside)
+    for k in ("f1", "fn"):
+        assert (th[f"{k}_hump"] <= th[f"{k}_lp"] * (1 + 1e-3)).all(), k
     assert th.attrs["fe_energy_error_max"] < 1e-4
     with pytest.raises(SceneError, match=r"sets\.reduced\.thickness\.r_over_t.*R/t = 7"):
         FD.thickness({**cfg, "thickness": {**cfg["thickness"], "r_over_t": [20, 7]}},
