@@ -295,5 +295,5 @@ def test_thickness_study_reruns_the_chain_study_bitwise(chain_ds, cal_path, tmp_
                            paper={"ch4.t7.rt20": {"value": 0.6208}})
     assert df["R/t"].tolist() == [20.0]
     assert df["FE vs text"].iloc[0] == pytest.approx(
-        float(th.ratio_hump.sel(r_over_t=20.0, route="fe")) / 0.6208 - 1, rel=1e-12)
+        float(th.ratio_lp.sel(r_over_t=20.0, route="fe")) / 0.6208 - 1, rel=1e-12)
     assert F.values(chain_ds, th) == {}  # a 2-tube chain: not Table 7

@@ -16,8 +16,8 @@ import xarray as xr
 
 from granular.figures.plotting import plt, save, write_table
 
-__all__ = ["model_error", "model_error_table", "mu16", "switches_table", "thickness_table",
-           "values"]
+__all__ = ["model_error", "model_error_table", "mu16", "switches_table", "thickness",
+           "thickness_table", "values"]
 
 #: the panels of the figure: (variable, label)
 PANELS = (("f1_lp", r"peak $F_1$ (low-passed)"), ("fn_lp", r"peak $F_N$ (low-passed)"),
@@ -211,20 +211,20 @@ def mu16(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Pa
 
 def _thickness_rows(ds: xr.Dataset, thick: xr.Dataset) -> list[dict]:
     """Table 7's rows, R/t ascending: per route (``fe``, ``tabulated``, ``power``) mu(16)
-    as the first-hump peaks' ratio (``<route>``) and as the run maxima's (``<route>_max``),
-    both low-passed; ``fe_raw``, ``cpu_fe``, ``elements``, ``energy_error``,
-    ``n_through``. From the ``thickness`` study, and the R/t of the ``chain`` study (the
-    PTFE sphere at the thickness study's velocity; its first humps from its stored
-    low-passed forces) where it has that velocity and R/t is not among the thickness
-    study's."""
+    as the run maxima's ratio (``<route>``, the chain study's reading) and as the first
+    humps' (``<route>_hump``), both low-passed; ``fe_raw``, ``cpu_fe``, ``elements``,
+    ``energy_error``, ``n_through``. From the ``thickness`` study, and the R/t of the
+    ``chain`` study (the PTFE sphere at the thickness study's velocity; its first humps
+    from its stored low-passed forces) where it has that velocity and R/t is not among
+    the thickness study's."""
     from granular.measures.humps import first_hump
 
     routes = [str(r) for r in thick.route.values]
     rows = {}
     for rt in thick.r_over_t.values.astype(float):
         x = thick.sel(r_over_t=rt)
-        rows[rt] = {**{r: float(x.ratio_hump.sel(route=r)) for r in routes},
-                    **{f"{r}_max": float(x.ratio_lp.sel(route=r)) for r in routes},
+        rows[rt] = {**{r: float(x.ratio_lp.sel(route=r)) for r in routes},
+                    **{f"{r}_hump": float(x.ratio_hump.sel(route=r)) for r in routes},
                     "fe_raw": float(x.ratio_raw.sel(route="fe")),
                     "cpu_fe": float(x.cpu_time.sel(route="fe")),
                     "elements": float(x.fe_elements), "energy_error": float(x.fe_energy_error),
@@ -238,15 +238,80 @@ def _thickness_rows(ds: xr.Dataset, thick: xr.Dataset) -> list[dict]:
         for r in routes:
             f = x.force_lp.sel(route=r).values
             ok = np.isfinite(f[:, 0])
-            row[r] = (first_hump(t[ok], f[ok, probe - 1], thr).peak
-                      / first_hump(t[ok], f[ok, 0], thr).peak)
-            row[f"{r}_max"] = float(x.ratio_lp.sel(route=r))
+            row[f"{r}_hump"] = (first_hump(t[ok], f[ok, probe - 1], thr).peak
+                                / first_hump(t[ok], f[ok, 0], thr).peak)
+            row[r] = float(x.ratio_lp.sel(route=r))
         rows[rt0] = {**row, "fe_raw": float(x.ratio_raw.sel(route="fe")),
                      "cpu_fe": float(x.cpu_time.sel(route="fe")),
                      "elements": float(x.fe_elements),
                      "energy_error": float(x.fe_energy_error),
                      "n_through": int(x.n_through)}
     return [{"r_over_t": rt, **rows[rt]} for rt in sorted(rows)]
+
+
+def thickness(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
+              paper: dict | None = None) -> list[Path]:
+    """Table 7's records (Zhang sec. 4.1.3.2): per R/t the low-passed particle forces of
+    tubes 1 and N against time, FE and point masses (tabulated calibration), with each
+    route's two readings of the peak of tube N marked (the first hump, the run
+    maximum), and mu(16) of both readings beside the text's in the panel's title.
+
+    Parameters
+    ----------
+    ds, thick : xarray.Dataset
+        The ``chain`` study of the full set and the ``thickness`` study.
+    stem : str or Path
+        Output path without suffix.
+    paper : dict, optional
+        ``{id: {value}}`` of the Chapter 4 entries (config/paper_values.yaml).
+    """
+    from granular.measures.humps import first_hump
+
+    rows = _thickness_rows(ds, thick)
+    v = float(thick.attrs["velocity"])
+    thr = float(thick.attrs["hump_threshold"])
+    probe = int(thick.attrs["probe"])
+    n = len(rows)
+    fig, axes = plt.subplots(n, 1, figsize=(8.0, 2.1 * n + 0.6), squeeze=False,
+                             layout="constrained")
+    for ax, r in zip(axes[:, 0], rows, strict=True):
+        rt = r["r_over_t"]
+        if rt in thick.r_over_t.values.astype(float):
+            x, t = thick.force_lp.sel(r_over_t=rt), thick.time.values
+        else:
+            x, t = ds.force_lp.sel(velocity=v, impactor="sphere"), ds.time.values
+        pr = min(probe, x.sizes["particle"])
+        for route, ls in (("fe", "-"), ("tabulated", "--")):
+            f = x.sel(route=route).values
+            ok = np.isfinite(f[:, 0])
+            for p_, c in ((1, "0.55"), (pr, "C0" if route == "fe" else "C3")):
+                y = f[ok, p_ - 1]
+                ax.plot(1e3 * t[ok], y, ls=ls, color=c, lw=1.0,
+                        label=f"{ROUTE_LABELS[route]}, tube {p_}")
+            y = f[ok, pr - 1]
+            h = first_hump(t[ok], y, thr)
+            k = int(np.argmax(y))
+            ax.plot(1e3 * h.t_peak, h.peak, "v", color="k", ms=6, mfc="none")
+            ax.plot(1e3 * t[ok][k], y[k], "^", color="k", ms=6, mfc="none")
+        text = ((paper or {}).get(f"ch4.t7.rt{rt:g}") or {}).get("value")
+        ax.set_title(f"R/t = {rt:g}: mu(16) FE {r['fe']:.3g} (run maxima), "
+                     f"{r['fe_hump']:.3g} (first humps); point masses {r['tabulated']:.3g}, "
+                     f"{r['tabulated_hump']:.3g}" + (f"; text {float(text):.3g}" if text
+                                                     else ""),
+                     loc="left", fontsize="small")
+        ax.set_ylabel("particle force [N]")
+    axes[-1, 0].set_xlabel("time since impact [ms]")
+    h = axes[0, 0].get_legend_handles_labels()[0][:4]
+    h += [plt.Line2D([], [], color="k", marker="v", mfc="none", ls="none",
+                     label=f"first hump of tube {probe} (above {thr:g} of its maximum)"),
+          plt.Line2D([], [], color="k", marker="^", mfc="none", ls="none",
+                     label=f"run maximum of tube {probe}")]
+    fig.legend(handles=h, loc="outside lower center", ncol=3, fontsize="small",
+               frameon=False)
+    fig.suptitle(f"Table 7 in FE: {int(thick.attrs['count'])} tubes, {v:g} m/s, PTFE "
+                 f"sphere, forces low-passed at {thick.attrs['lowpass'] / 1e3:g} kHz "
+                 "(plane-strain FE against point masses)", fontsize="medium")
+    return save(fig, stem)
 
 
 def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
@@ -273,19 +338,19 @@ def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
                     "point masses, tabulated": r["tabulated"],
                     "tabulated vs text": r["tabulated"] / t - 1.0,
                     "point masses, power law": r["power"],
-                    "FE, run maxima": r["fe_max"],
-                    "tabulated, run maxima": r["tabulated_max"], "FE raw maxima": r["fe_raw"],
+                    "FE, first humps": r["fe_hump"],
+                    "tabulated, first humps": r["tabulated_hump"], "FE raw maxima": r["fe_raw"],
                     "FE CPU (s)": r["cpu_fe"], "FE elements": r["elements"],
                     "FE elements through wall": r["n_through"],
                     "FE energy error": r["energy_error"]})
     a = thick.attrs
     note = (f"mu(16) = F_16 / F_1 of {int(a['count'])} tubes, M/m = {a['mass_ratio']:g}, "
             f"{a['velocity']:g} m/s, struck by the {a['sphere']}; forces low-passed at "
-            f"{a['lowpass'] / 1e3:g} kHz; FE, tabulated, power law: the peaks of the first "
-            f"humps above {a['hump_threshold']:g} of each record's maximum (ch4_hc's "
-            f"reading of Table 7); run maxima: the largest values of the "
-            f"{a['duration'] * 1e3:g} ms run (at R/t 2-4 the wall's reflection reaches "
-            f"tube 16 within it); FE raw maxima: unfiltered. FE: plane-strain six-node "
+            f"{a['lowpass'] / 1e3:g} kHz; FE, tabulated, power law: the largest values of "
+            f"the {a['duration'] * 1e3:g} ms run (the chain study's reading of mu(16)); "
+            f"first humps: the peaks of the first humps above {a['hump_threshold']:g} of "
+            f"each record's maximum (ch4_hc's reading; in FE a precursor can be that "
+            f"hump); FE raw maxima: unfiltered. FE: plane-strain six-node "
             f"triangles of every tube (granular.fe_dynamics), the sphere on the 3D "
             f"sphere-cylinder law spread over the tube's length; point masses on the "
             f"static calibration ({a['calibration']}). The R/t = "
@@ -314,10 +379,10 @@ def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
                 "value": r["fe"],
                 "note": (f"plane-strain FE of every body (granular.fe_dynamics), PTFE "
                          f"sphere impactor, {r['n_through']} elements through the wall; "
-                         f"F_16/F_1 of the first humps low-passed at "
-                         f"{ds.attrs['lowpass'] / 1e3:g} kHz (run maxima {r['fe_max']:.4g});"
-                         f" point masses on the tabulated calibration, the same reading: "
-                         f"{r['tabulated']:.4g}")}
+                         f"F_16/F_1 of the peaks low-passed at "
+                         f"{ds.attrs['lowpass'] / 1e3:g} kHz (first humps "
+                         f"{r['fe_hump']:.4g}, raw {r['fe_raw']:.4g}); point masses on the "
+                         f"tabulated calibration, the same reading: {r['tabulated']:.4g}")}
     fc = ds.attrs["lowpass"] / 1e3
     for imp, route in (("sphere", "fe"), ("tube", "fe_tube_impactor")):
         for x in ds.velocity.values.astype(float):
