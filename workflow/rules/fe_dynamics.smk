@@ -48,7 +48,11 @@ target(
                                    subcategory="FE against DEM"),
              # the text's mu(16) where the set is its chain (the full set: 20 tubes)
              **({"mu16": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
-                                paper=True, subcategory="FE against DEM")} if _MU16 else {})},
+                                paper=True, subcategory="FE against DEM")} if _MU16 else {}),
+             # Table 7's records with both readings of mu(16) marked
+             **({"thickness": Figure(_VALUES, {"scene": "fe_dynamics", "kind": "numerics"},
+                                     paper=True, subcategory="FE against DEM")}
+                if _THICK else {})},
     tables={"model_error": Table(["chain"], func="model_error_table"),
             **({"switches": Table(["switches"], func="switches_table")} if _SWITCHES
                else {}),
