@@ -269,6 +269,24 @@ def test_first_hump_is_the_incident_pulse_not_the_reflection():
     assert math.isnan(cut["fn_hump"]) and math.isnan(cut["ratio_hump"])
 
 
+def test_incident_peak_is_read_before_the_pulse_reaches_the_wall():
+    """``before_reflection``: the probe's largest value up to the last particle's peak.
+    A separate incident pulse (1.0 at 400 us, its reflection 1.2 at 700 us, the last
+    particle's peak at 550 us) gives the incident one; a probe still rising when the
+    last particle peaks (the two overlap) gives NaN, not the value at the window's end."""
+    from granular.measures.humps import before_reflection
+
+    t = np.arange(0.0, 1e-3, 1e-6)
+
+    def g(t0: float, a: float) -> np.ndarray:
+        return a * np.exp(-0.5 * ((t - t0) / 40e-6) ** 2)
+
+    peak, tw = before_reflection(t, g(400e-6, 1.0) + g(700e-6, 1.2), g(550e-6, 2.0))
+    assert tw == pytest.approx(550e-6) and peak == pytest.approx(1.0, rel=1e-6)
+    nan, _ = before_reflection(t, g(540e-6, 1.0) + g(600e-6, 1.2), g(550e-6, 2.0))
+    assert math.isnan(nan)
+
+
 def test_thickness_study_reruns_the_chain_study_bitwise(chain_ds, cal_path, tmp_path):
     """The thickness study (Table 7 in FE) at the chain's own R/t, velocity and mesh is
     the chain study's PTFE-sphere runs: every route's measures equal to the last bit.

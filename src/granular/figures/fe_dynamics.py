@@ -211,40 +211,43 @@ def mu16(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Pa
 
 def _thickness_rows(ds: xr.Dataset, thick: xr.Dataset) -> list[dict]:
     """Table 7's rows, R/t ascending: per route (``fe``, ``tabulated``, ``power``) mu(16)
-    as the run maxima's ratio (``<route>``, the chain study's reading) and as the first
-    humps' (``<route>_hump``), both low-passed; ``fe_raw``, ``cpu_fe``, ``elements``,
+    in three readings of the low-passed forces: the run maxima (``<route>``, the chain
+    study's reading), the first humps (``<route>_hump``) and the incident peaks before
+    the wall's reflection (``<route>_incident``,
+    :func:`granular.measures.humps.before_reflection`; NaN where they overlap), and the
+    incident window's end ``<route>_t_wall`` [s]; ``fe_raw``, ``cpu_fe``, ``elements``,
     ``energy_error``, ``n_through``. From the ``thickness`` study, and the R/t of the
-    ``chain`` study (the PTFE sphere at the thickness study's velocity; its first humps
-    from its stored low-passed forces) where it has that velocity and R/t is not among
-    the thickness study's."""
-    from granular.measures.humps import first_hump
+    ``chain`` study (the PTFE sphere at the thickness study's velocity) where it has
+    that velocity and R/t is not among the thickness study's."""
+    from granular.measures.humps import before_reflection, first_hump
 
     routes = [str(r) for r in thick.route.values]
-    rows = {}
-    for rt in thick.r_over_t.values.astype(float):
-        x = thick.sel(r_over_t=rt)
-        rows[rt] = {**{r: float(x.ratio_lp.sel(route=r)) for r in routes},
-                    **{f"{r}_hump": float(x.ratio_hump.sel(route=r)) for r in routes},
-                    "fe_raw": float(x.ratio_raw.sel(route="fe")),
-                    "cpu_fe": float(x.cpu_time.sel(route="fe")),
-                    "elements": float(x.fe_elements), "energy_error": float(x.fe_energy_error),
-                    "n_through": int(thick.attrs["n_through"])}
     v, thr = float(thick.attrs["velocity"]), float(thick.attrs["hump_threshold"])
-    rt0, probe = float(ds.attrs["r_over_t"]), int(ds.attrs["probe"])
-    if rt0 not in rows and v in ds.velocity.values.astype(float):
-        x = ds.sel(velocity=v, impactor="sphere")
-        t = x.time.values
-        row = {}
+
+    def readings(x: xr.Dataset, t: np.ndarray, probe: int) -> dict:
+        out = {}
         for r in routes:
             f = x.force_lp.sel(route=r).values
             ok = np.isfinite(f[:, 0])
-            row[f"{r}_hump"] = (first_hump(t[ok], f[ok, probe - 1], thr).peak
-                                / first_hump(t[ok], f[ok, 0], thr).peak)
-            row[r] = float(x.ratio_lp.sel(route=r))
-        rows[rt0] = {**row, "fe_raw": float(x.ratio_raw.sel(route="fe")),
-                     "cpu_fe": float(x.cpu_time.sel(route="fe")),
-                     "elements": float(x.fe_elements),
-                     "energy_error": float(x.fe_energy_error),
+            tt, f = t[ok], f[ok]
+            out[r] = float(x.ratio_lp.sel(route=r))
+            out[f"{r}_hump"] = (first_hump(tt, f[:, probe - 1], thr).peak
+                                / first_hump(tt, f[:, 0], thr).peak)
+            fn, tw = before_reflection(tt, f[:, probe - 1], f[:, -1])
+            f1, _ = before_reflection(tt, f[:, 0], f[:, -1])
+            out[f"{r}_incident"], out[f"{r}_t_wall"] = fn / f1, tw
+        return {**out, "fe_raw": float(x.ratio_raw.sel(route="fe")),
+                "cpu_fe": float(x.cpu_time.sel(route="fe")),
+                "elements": float(x.fe_elements), "energy_error": float(x.fe_energy_error)}
+
+    rows = {float(rt): {**readings(thick.sel(r_over_t=rt), thick.time.values,
+                                   int(thick.attrs["probe"])),
+                        "n_through": int(thick.attrs["n_through"])}
+            for rt in thick.r_over_t.values}
+    rt0 = float(ds.attrs["r_over_t"])
+    if rt0 not in rows and v in ds.velocity.values.astype(float):
+        x = ds.sel(velocity=v, impactor="sphere")
+        rows[rt0] = {**readings(x, ds.time.values, int(ds.attrs["probe"])),
                      "n_through": int(x.n_through)}
     return [{"r_over_t": rt, **rows[rt]} for rt in sorted(rows)]
 
@@ -253,8 +256,9 @@ def thickness(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
               paper: dict | None = None) -> list[Path]:
     """Table 7's records (Zhang sec. 4.1.3.2): per R/t the low-passed particle forces of
     tubes 1 and N against time, FE and point masses (tabulated calibration), with each
-    route's two readings of the peak of tube N marked (the first hump, the run
-    maximum), and mu(16) of both readings beside the text's in the panel's title.
+    route's three readings of the peak of tube N marked (the run maximum, the incident
+    peak before the wall's reflection, the first hump) and the FE's incident window's
+    end, and mu(16) of the readings beside the text's in the panel's title.
 
     Parameters
     ----------
@@ -265,7 +269,7 @@ def thickness(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
     paper : dict, optional
         ``{id: {value}}`` of the Chapter 4 entries (config/paper_values.yaml).
     """
-    from granular.measures.humps import first_hump
+    from granular.measures.humps import before_reflection, first_hump
 
     rows = _thickness_rows(ds, thick)
     v = float(thick.attrs["velocity"])
@@ -293,9 +297,16 @@ def thickness(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
             k = int(np.argmax(y))
             ax.plot(1e3 * h.t_peak, h.peak, "v", color="k", ms=6, mfc="none")
             ax.plot(1e3 * t[ok][k], y[k], "^", color="k", ms=6, mfc="none")
+            inc, tw = before_reflection(t[ok], y, f[ok, -1])
+            if np.isfinite(inc):
+                ki = int(np.argmax(y[:int(np.searchsorted(t[ok], tw)) + 1]))
+                ax.plot(1e3 * t[ok][ki], inc, "o", color="k", ms=8, mfc="none")
+            if route == "fe":
+                ax.axvline(1e3 * tw, color="C0", ls=":", lw=1.0)
         text = ((paper or {}).get(f"ch4.t7.rt{rt:g}") or {}).get("value")
-        ax.set_title(f"R/t = {rt:g}: mu(16) FE {r['fe']:.3g} (run maxima), "
-                     f"{r['fe_hump']:.3g} (first humps); point masses {r['tabulated']:.3g}, "
+        ax.set_title(f"R/t = {rt:g}: mu(16) run maxima / incident / first humps: FE "
+                     f"{r['fe']:.3g} / {r['fe_incident']:.3g} / {r['fe_hump']:.3g}, point "
+                     f"masses {r['tabulated']:.3g} / {r['tabulated_incident']:.3g} / "
                      f"{r['tabulated_hump']:.3g}" + (f"; text {float(text):.3g}" if text
                                                      else ""),
                      loc="left", fontsize="small")
@@ -305,8 +316,11 @@ def thickness(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
     h += [plt.Line2D([], [], color="k", marker="v", mfc="none", ls="none",
                      label=f"first hump of tube {probe} (above {thr:g} of its maximum)"),
           plt.Line2D([], [], color="k", marker="^", mfc="none", ls="none",
-                     label=f"run maximum of tube {probe}")]
-    fig.legend(handles=h, loc="outside lower center", ncol=3, fontsize="small",
+                     label=f"run maximum of tube {probe}"),
+          plt.Line2D([], [], color="k", marker="o", ms=8, mfc="none", ls="none",
+                     label=f"incident peak of tube {probe} (before the last tube's peak)"),
+          plt.Line2D([], [], color="C0", ls=":", label="FE: the last tube's peak")]
+    fig.legend(handles=h, loc="outside lower center", ncol=2, fontsize="small",
                frameon=False)
     fig.suptitle(f"Table 7 in FE: {int(thick.attrs['count'])} tubes, {v:g} m/s, PTFE "
                  f"sphere, forces low-passed at {thick.attrs['lowpass'] / 1e3:g} kHz "
@@ -338,6 +352,9 @@ def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
                     "point masses, tabulated": r["tabulated"],
                     "tabulated vs text": r["tabulated"] / t - 1.0,
                     "point masses, power law": r["power"],
+                    "FE, incident": r["fe_incident"],
+                    "FE incident vs text": r["fe_incident"] / t - 1.0,
+                    "tabulated, incident": r["tabulated_incident"],
                     "FE, first humps": r["fe_hump"],
                     "tabulated, first humps": r["tabulated_hump"], "FE raw maxima": r["fe_raw"],
                     "FE CPU (s)": r["cpu_fe"], "FE elements": r["elements"],
@@ -348,6 +365,9 @@ def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
             f"{a['velocity']:g} m/s, struck by the {a['sphere']}; forces low-passed at "
             f"{a['lowpass'] / 1e3:g} kHz; FE, tabulated, power law: the largest values of "
             f"the {a['duration'] * 1e3:g} ms run (the chain study's reading of mu(16)); "
+            f"incident: the largest values before tube {int(a['count'])}'s force peaks "
+            f"(the pulse at the wall; empty where the incident pulse and its reflection "
+            f"overlap at tube {int(a['probe'])}, so that its force still rises then); "
             f"first humps: the peaks of the first humps above {a['hump_threshold']:g} of "
             f"each record's maximum (ch4_hc's reading; in FE a precursor can be that "
             f"hump); FE raw maxima: unfiltered. FE: plane-strain six-node "
@@ -364,7 +384,9 @@ def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
     the text's mu(16) ids (sec. 4.1.3.1, Table 7's R/t = 20 at 1 m/s): the low-passed
     F_16 / F_1 of the FE, where the dataset is the text's chain (the full set); none
     for a shorter chain, whose F_N / F_1 is another quantity. With the ``thickness``
-    study (``thick``), Table 7's other R/t by the route ``@fe``."""
+    study (``thick``), Table 7's other R/t by the route ``@fe`` (run maxima) and every
+    R/t by ``@fe_incident`` (the incident peaks before the wall's reflection, where
+    they do not overlap it)."""
     from granular.figures.ch4_hc import MU16_KEYS
 
     if not _is_mu16(ds):
@@ -372,17 +394,24 @@ def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
     out: dict = {}
     if thick is not None and int(thick.attrs["count"]) == 20 and int(
             thick.attrs["probe"]) == 16 and float(thick.attrs["velocity"]) == 1.0:
+        lp = f"{ds.attrs['lowpass'] / 1e3:g} kHz"
         for r in _thickness_rows(ds, thick):
-            if r["r_over_t"] == float(ds.attrs["r_over_t"]) or not np.isfinite(r["fe"]):
-                continue  # the chain's own R/t (below, with its impactors); a cut hump
-            out[f"ch4.t7.rt{r['r_over_t']:g}@fe"] = {
-                "value": r["fe"],
-                "note": (f"plane-strain FE of every body (granular.fe_dynamics), PTFE "
-                         f"sphere impactor, {r['n_through']} elements through the wall; "
-                         f"F_16/F_1 of the peaks low-passed at "
-                         f"{ds.attrs['lowpass'] / 1e3:g} kHz (first humps "
-                         f"{r['fe_hump']:.4g}, raw {r['fe_raw']:.4g}); point masses on the "
-                         f"tabulated calibration, the same reading: {r['tabulated']:.4g}")}
+            base = (f"plane-strain FE of every body (granular.fe_dynamics), PTFE sphere "
+                    f"impactor, {r['n_through']} elements through the wall; F_16/F_1 of the "
+                    f"forces low-passed at {lp}")
+            if r["r_over_t"] != float(ds.attrs["r_over_t"]):  # the chain's own: below
+                out[f"ch4.t7.rt{r['r_over_t']:g}@fe"] = {
+                    "value": r["fe"],
+                    "note": (f"{base}, run maxima (first humps {r['fe_hump']:.4g}, raw "
+                             f"{r['fe_raw']:.4g}); point masses on the tabulated "
+                             f"calibration, the same reading: {r['tabulated']:.4g}")}
+            if np.isfinite(r["fe_incident"]):  # none where incident and reflection overlap
+                out[f"ch4.t7.rt{r['r_over_t']:g}@fe_incident"] = {
+                    "value": r["fe_incident"],
+                    "note": (f"{base}, the largest values before tube 20's force peaks "
+                             f"(before the wall's reflection); point masses on the "
+                             f"tabulated calibration, the same reading: "
+                             f"{r['tabulated_incident']:.4g}")}
     fc = ds.attrs["lowpass"] / 1e3
     for imp, route in (("sphere", "fe"), ("tube", "fe_tube_impactor")):
         for x in ds.velocity.values.astype(float):
