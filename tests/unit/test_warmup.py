@@ -29,6 +29,9 @@ def test_the_other_half_compiles_the_fe_and_reference_code(tmp_path):
     assert warmup.main(["--others", str(flag)]) == 0
     names = [ln.split(":")[0] for ln in flag.read_text().splitlines()[1:]]
     assert names == ["FE calibration", "FE chain, tube", "FE chain, sphere",
-                     "scipy reference", "total"]
-    for fn in (fem._svk_kernel, kernels.advance, kernel.link_forces):
+                     "scipy reference", "scipy reference, implicit", "total"]
+    for fn in (fem._svk_kernel, kernels.advance):
         assert fn.signatures, fn
+    # the force call in both layouts the solvers pass (contiguous, strided)
+    assert {str(sig[0]) for sig in kernel.link_forces.signatures} >= {
+        "array(float64, 1d, C)", "array(float64, 1d, A)"}

@@ -130,8 +130,12 @@ def warm_others() -> list[tuple[str, float]]:
     striker = sphere_striker(ptfe, 0.01588, al, 0.5 * a, 0.01, 1.0, "equivalent")
     timed("FE chain, sphere", lambda: hc_chain(**fe, striker=striker))
     steel = Material("steel", 200e9, 7850.0, 0.3)
-    timed("scipy reference", lambda: run_reference(
-        sphere_chain(steel, 3, 0.01, 0.1, wall=True), 2e-5, rtol=1e-6))
+    small = sphere_chain(steel, 3, 0.01, 0.1, wall=True)
+    # DOP853 passes the force call C-contiguous states, LSODA and Radau strided views of
+    # theirs: two specializations
+    timed("scipy reference", lambda: run_reference(small, 2e-5, rtol=1e-6))
+    timed("scipy reference, implicit", lambda: [
+        run_reference(small, 2e-5, rtol=1e-4, method=m) for m in ("LSODA", "Radau")])
     return out
 
 
