@@ -23,13 +23,26 @@ from pathlib import Path
 import yaml
 
 from granular.base.materials import load_materials
-from granular.studies.fe_dynamics import fe_run, hump_measures, measures, momentum_of
+from granular.fe_dynamics.ch4 import lowpass
+from granular.measures.instrument import sensor_particle_force
+from granular.measures.reflection import first_hump_peak
+from granular.studies.fe_dynamics import fe_run, measures, momentum_of
 
 REPO = Path(__file__).resolve().parents[1]
-#: (elements through the wall, h_contact [m], grading)
-MESHES = {"study": (2, 4.0e-4, 0.5), "fine": (3, 1.6e-4, 0.4)}
+#: the finer mesh: (elements through the wall, h_contact [m], grading); the study's is
+#: the config's (the chain block's mesh, the thickness block's elements through the wall)
+FINE = (3, 1.6e-4, 0.4)
 QUANT = ("f1_lp", "fn_lp", "ratio_lp", "ratio_hump", "t_arrival", "f1_raw", "fn_raw")
 COUNT = 4
+#: the first-hump reading's threshold (ch4_hc's chain.hump_threshold)
+HUMP = 0.2
+
+
+def _hump_ratio(r, fc: float) -> float:
+    """F_N / F_1 of the first humps of the low-passed particle forces."""
+    lp = lowpass(r.t, sensor_particle_force(r.contact_force[:, :-1], r.contact_force[:, 1:]),
+                 fc)
+    return first_hump_peak(r.t, lp[:, COUNT - 1], HUMP) / first_hump_peak(r.t, lp[:, 0], HUMP)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -43,23 +56,24 @@ def main(argv: list[str] | None = None) -> None:
     v = float(th["velocity"])
     duration = (COUNT + 3) * 120e-6
     table = load_materials()
+    meshes = {"study": (int(th["n_through"]), float(sc["mesh"]["h_contact"]),
+                        float(sc["mesh"]["grading"])), "fine": FINE}
     rows = []
     for rt in args.r_over_t:
         sc_t = {**sc, "r_over_t": rt}
         res = {}
-        for name, (nt, h, g) in MESHES.items():
+        for name, (nt, h, g) in meshes.items():
             t0 = time.process_time()
             r = fe_run(sc_t, table, COUNT, v, nt, duration, "sphere",
                        mesh={"h_contact": h, "grading": g})
             cpu = time.process_time() - t0
             m = measures(r.t, r.contact_force, COUNT, float(sc["lowpass"]),
                          float(sc["arrival_fraction"]), momentum_of(sc_t, table, v))
-            m.update(hump_measures(r.t, r.contact_force, COUNT, float(sc["lowpass"]),
-                                   float(th["hump_threshold"])))
+            m["ratio_hump"] = _hump_ratio(r, float(sc["lowpass"]))
             res[name] = (m, r.info, cpu)
             print(rt, name, f"{cpu:.1f} s", {k: round(m[k], 6) for k in QUANT}, flush=True)
         ref = res["fine"][0]
-        for name in MESHES:
+        for name in meshes:
             m, info, cpu = res[name]
             rows.append((rt, name, info, cpu, m, {k: m[k] / ref[k] - 1.0 for k in QUANT}))
     load = os.getloadavg()[0]

@@ -50,7 +50,6 @@ fe_dynamics:
         - {velocity: 10.0, n_through: 2}
       switches: [small_strain, guide_19.10mm, guide_19.50mm, bulk_viscosity]
       # Table 7 in FE (study `thickness`): mu(16) at the text's other wall thicknesses at
-      # 1 m/s, the PTFE sphere; R/t = 20 is the chain study's (about 12 min of CPU). Its
-      # reading: the first hump above hump_threshold of the maximum (ch4_hc's), since at
-      # R/t 2-4 the wall's reflection reaches tube 16 within the run
-      thickness: {r_over_t: [2, 4, 16], velocity: 1.0, n_through: 2, hump_threshold: 0.2}
+      # 1 m/s, the PTFE sphere; R/t = 20 is the chain study's (one job, about 12 min of
+      # CPU; benchmarks/fe_dynamics_full.md has the readings of its peaks)
+      thickness: {r_over_t: [2, 4, 16], velocity: 1.0, n_through: 2}

@@ -54,28 +54,35 @@ def pytest_collection_modifyitems(config, items):
 
 def pytest_sessionstart(session) -> None:
     """Before the whole suite (not a chosen file or test), fill numba's cache of the
-    repository once (:mod:`granular.studies.warmup`, its two halves at once on the two
-    cores: the kernel, and ``--others``, the FE calibrations', the FE solver's and the
-    scipy reference's code): otherwise each test worker, and the shared CI build beside
-    them, compiles them for itself, a minute of a core for the kernel alone, and the
-    in-process tests on a cold cache take several times longer. Scratch copies of the
-    repository take the cache with them (``tests.regression.gate.scratch_copy``)."""
+    repository once, in two processes at once on the two cores: the kernel
+    (:mod:`granular.studies.warmup`) and the FE calibrations', the FE solver's and the
+    scipy reference's code (:mod:`granular.studies.warmup_others`). Otherwise each test
+    worker, and the shared CI build beside them, compiles them for itself (a minute of
+    a core for the kernel alone), and the in-process tests on a cold cache take several
+    times longer. Scratch copies of the repository take the cache with them
+    (``tests.regression.gate.scratch_copy``)."""
     config = session.config
     if hasattr(config, "workerinput") or config.args_source != pytest.Config.ArgsSource.TESTPATHS:
         return
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(
         [str(REPO / "src"), *filter(None, [os.environ.get("PYTHONPATH")])]))
     t0 = time.perf_counter()
-    procs = [subprocess.Popen([sys.executable, "-m", "granular.studies.warmup", *extra],
-                              cwd=REPO, env=env, stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True)
-             for extra in ([], ["--others"])]
+    procs = [subprocess.Popen([sys.executable, "-m", f"granular.studies.{mod}"], cwd=REPO,
+                              env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True)
+             for mod in ("warmup", "warmup_others")]
     lines = []
-    for proc in procs:
-        out, err = proc.communicate(timeout=1800)
-        if proc.returncode != 0:
-            raise pytest.UsageError("numba warm-up failed:\n" + err[-3000:])
-        lines.append(out.strip().splitlines()[-1])
+    try:
+        for proc in procs:
+            out, err = proc.communicate(timeout=1800)
+            if proc.returncode != 0:
+                raise pytest.UsageError("numba warm-up failed:\n" + err[-3000:])
+            lines.append(out.strip().splitlines()[-1])
+    finally:
+        for proc in procs:  # one half failed or timed out: do not leave the other running
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
     (REPO / "test-artifacts").mkdir(exist_ok=True)
     (REPO / "test-artifacts" / "numba_warmup_time.txt").write_text(
         f"numba warm-up before the suite: {time.perf_counter() - t0:.1f} s (kernel "

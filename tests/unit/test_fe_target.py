@@ -246,72 +246,97 @@ def test_values_are_the_text_mu16_only_on_its_chain(chain_ds, tmp_path):
 
 
 def test_first_hump_is_the_incident_pulse_not_the_reflection():
-    """Tube N's record holds the incident pulse and, later, a larger one (the wall's
-    reflection): the first-hump reading takes the incident peak (to 0.1 % after the
-    low-pass), the run maximum the larger one; a hump cut by the record's end is NaN."""
+    """A probe's record holds the incident pulse (1.0 at 400 us) and, later, a larger one
+    (the wall's reflection, 1.6 at 750 us): the first-hump reading takes the incident
+    peak (to 1e-6), the run maximum the larger one; a hump still rising when the record
+    ends is NaN, not the record's last value."""
+    from granular.measures.reflection import first_hump_peak
+
     t = np.arange(0.0, 1e-3, 0.5e-6)
     w = 40e-6
 
     def g(t0: float, a: float) -> np.ndarray:
         return a * np.exp(-0.5 * ((t - t0) / w) ** 2)
 
-    # contacts impactor-1, 1-2, 2-wall; particle 2 sees 1.0 at 400 us, then 1.6 at 750 us
-    F = np.column_stack([g(200e-6, 1.0), g(400e-6, 1.0) + g(750e-6, 1.6),
-                         g(400e-6, 1.0) + g(750e-6, 1.6)])
-    h = FD.hump_measures(t, F, 2, 20e3, 0.2)
-    assert h["f1_hump"] == pytest.approx(0.5, rel=1e-3)
-    assert h["fn_hump"] == pytest.approx(1.0, rel=1e-3)
-    assert FD.measures(t, F, 2, 20e3, 0.5, 1.0)["fn_lp"] == pytest.approx(1.6, rel=1e-3)
-    # tube 2's only pulse still rising when the record ends at 850 us
-    Fc = np.column_stack([g(200e-6, 1.0), g(900e-6, 1.0), g(900e-6, 1.0)])[:1700]
-    cut = FD.hump_measures(t[:1700], Fc, 2, 20e3, 0.2)
-    assert cut["f1_hump"] == pytest.approx(0.5, rel=1e-3)
-    assert math.isnan(cut["fn_hump"]) and math.isnan(cut["ratio_hump"])
+    y = g(400e-6, 1.0) + g(750e-6, 1.6)
+    assert first_hump_peak(t, y, 0.2) == pytest.approx(1.0, rel=1e-6)
+    assert float(y.max()) == pytest.approx(1.6, rel=1e-6)
+    assert math.isnan(first_hump_peak(t[:1700], g(900e-6, 1.0)[:1700], 0.2))
 
 
 def test_incident_peak_is_read_before_the_pulse_reaches_the_wall():
     """``before_reflection``: the probe's largest value up to the last particle's peak.
     A separate incident pulse (1.0 at 400 us, its reflection 1.2 at 700 us, the last
-    particle's peak at 550 us) gives the incident one; a probe still rising when the
-    last particle peaks (the two overlap) gives NaN, not the value at the window's end."""
-    from granular.measures.humps import before_reflection
+    particle's peak at 550 us) gives the incident one at its sample; a probe still
+    rising when the last particle peaks (the two overlap), or a last particle still
+    rising at the record's end, gives NaN, not the value at the window's end."""
+    from granular.measures.reflection import before_reflection
 
     t = np.arange(0.0, 1e-3, 1e-6)
 
     def g(t0: float, a: float) -> np.ndarray:
         return a * np.exp(-0.5 * ((t - t0) / 40e-6) ** 2)
 
-    peak, tw = before_reflection(t, g(400e-6, 1.0) + g(700e-6, 1.2), g(550e-6, 2.0))
+    peak, tw, k = before_reflection(t, g(400e-6, 1.0) + g(700e-6, 1.2), g(550e-6, 2.0))
     assert tw == pytest.approx(550e-6) and peak == pytest.approx(1.0, rel=1e-6)
-    nan, _ = before_reflection(t, g(540e-6, 1.0) + g(600e-6, 1.2), g(550e-6, 2.0))
-    assert math.isnan(nan)
+    assert t[k] == pytest.approx(400e-6)
+    assert math.isnan(before_reflection(t, g(540e-6, 1.0) + g(600e-6, 1.2),
+                                        g(550e-6, 2.0))[0])
+    assert math.isnan(before_reflection(t, g(400e-6, 1.0), g(1.2e-3, 2.0))[0])
 
 
 def test_thickness_study_reruns_the_chain_study_bitwise(chain_ds, cal_path, tmp_path):
     """The thickness study (Table 7 in FE) at the chain's own R/t, velocity and mesh is
-    the chain study's PTFE-sphere runs: every route's measures equal to the last bit.
-    Its first-hump peaks are at most the run maxima; an R/t the calibration lacks is
-    refused before any run, naming the key. The table puts the chain's R/t once, and
-    the paper rows @fe come only with the text's chain at 1 m/s."""
+    the chain study's PTFE-sphere runs: every route's measures and low-passed records
+    equal to the last bit. An R/t the calibration lacks is refused before any run,
+    naming the key. Relabelled as another R/t and both read as the text's chain (20
+    tubes, 1 m/s), the table takes R/t = 20 from the chain study and the other from the
+    thickness study, each reading the same from either, and the paper rows @fe and
+    @fe_incident are the table's."""
     from granular.figures import fe_dynamics as F
 
-    cfg = {**_ci_cfg(), "thickness": {"r_over_t": [20], "velocity": 0.1, "n_through": 1,
-                                      "hump_threshold": 0.2}}
+    cfg = {**_ci_cfg(), "thickness": {"r_over_t": [20], "velocity": 0.1, "n_through": 1}}
     th = FD.thickness(cfg, inputs=[str(cal_path)])
     for name, _, _ in FD.QUANTITIES:
         np.testing.assert_array_equal(
             th[name].sel(r_over_t=20.0).values,
             chain_ds[name].sel(velocity=0.1, impactor="sphere").values, err_msg=name)
-    # a first hump's peak is at most the run's maximum (the parabola's refinement aside)
-    for k in ("f1", "fn"):
-        assert (th[f"{k}_hump"] <= th[f"{k}_lp"] * (1 + 1e-3)).all(), k
+    np.testing.assert_array_equal(
+        th.force_lp.sel(r_over_t=20.0).values,
+        chain_ds.force_lp.sel(velocity=0.1, impactor="sphere").values)
     assert th.attrs["fe_energy_error_max"] < 1e-4
     with pytest.raises(SceneError, match=r"sets\.reduced\.thickness\.r_over_t.*R/t = 7"):
         FD.thickness({**cfg, "thickness": {**cfg["thickness"], "r_over_t": [20, 7]}},
                      inputs=[str(cal_path)])
-    df = F.thickness_table(chain_ds, th, tmp_path / "t7",
-                           paper={"ch4.t7.rt20": {"value": 0.6208}})
-    assert df["R/t"].tolist() == [20.0]
-    assert df["FE vs text"].iloc[0] == pytest.approx(
-        float(th.ratio_lp.sel(r_over_t=20.0, route="fe")) / 0.6208 - 1, rel=1e-12)
-    assert F.values(chain_ds, th) == {}  # a 2-tube chain: not Table 7
+    assert F.values(chain_ds, th) == {}  # a 2-tube chain: not the text's
+    # the text's chain at 1 m/s, the thickness study as R/t = 16; their two tubes' records
+    # stand for tubes 1, 16 and 20 (the last) of 20
+    def as_text_chain(ds, **attrs):
+        f = ds.force_lp.values
+        f20 = np.zeros(f.shape[:-1] + (20,))
+        f20[..., 0], f20[..., 15], f20[..., 19] = f[..., 0], f[..., 1], f[..., 1]
+        out = ds.drop_vars(["force_lp", "particle"]).assign_coords(
+            particle=np.arange(1, 21))
+        out["force_lp"] = (ds.force_lp.dims, f20)
+        out.attrs = {**ds.attrs, "count": 20, "probe": 16, **attrs}
+        return out
+
+    ch = as_text_chain(chain_ds.assign_coords(velocity=[1.0]))
+    t16 = as_text_chain(th.assign_coords(r_over_t=[16.0]), velocity=1.0)
+    rows = F._thickness_rows(ch, t16, 0.2)
+    assert [r["r_over_t"] for r in rows] == [16.0, 20.0]
+    for key in ("fe", "fe_incident", "tabulated", "tabulated_incident", "fe_hump"):
+        a, b = rows[0][key], rows[1][key]
+        assert a == b or (math.isnan(a) and math.isnan(b)), key
+    assert rows[0]["fe"] == float(th.ratio_lp.sel(r_over_t=20.0, route="fe"))
+    paper = {"ch4.t7.rt16": {"value": 0.7023}, "ch4.t7.rt20": {"value": 0.6208}}
+    df = F.thickness_table(0.2, ch, t16, tmp_path / "t7", paper=paper)
+    assert df["R/t"].tolist() == [16.0, 20.0]
+    assert df["FE vs text"].tolist() == pytest.approx(
+        [rows[0]["fe"] / 0.7023 - 1, rows[1]["fe"] / 0.6208 - 1], rel=1e-12)
+    paths = F.thickness(0.2, ch, t16, tmp_path / "t7fig", paper=paper)
+    assert all(p.stat().st_size > 0 for p in paths)
+    out = F.values(ch, t16)
+    assert out["ch4.t7.rt16@fe"]["value"] == rows[0]["fe"]
+    assert out["ch4.t7.rt20@fe"]["value"] == rows[1]["fe"]
+    assert ("ch4.t7.rt16@fe_incident" in out) == bool(np.isfinite(rows[0]["fe_incident"]))

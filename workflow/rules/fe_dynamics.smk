@@ -10,17 +10,26 @@ from granular.studies import fe_dynamics as _fe
 check_target("fe_dynamics", _fe)
 
 _FE = config["fe_dynamics"]
-# the study sees the chosen set only: editing the other set reruns nothing
+# the studies see the chosen set only (editing the other set reruns nothing), and each
+# study the keys it reads (editing the thickness study's block does not rerun the
+# chain's hours of FE)
 _FE_CFG = {"set": _FE["set"], "chain": _FE["chain"], **_FE["sets"][_FE["set"]]}
+
+
+def _cfg_without(*keys):
+    return {k: v for k, v in _FE_CFG.items() if k not in keys}
+
+
 # a set with `chunks` n runs its chain study as n jobs, each a share of the cases (one
 # velocity's two FE runs take about half an hour in the full set), merged in order
-_CHUNKS = int(_FE_CFG.pop("chunks", 1))
+_CHUNKS = int(_FE_CFG.get("chunks", 1))
+_CHAIN_CFG = _cfg_without("chunks", "switches", "thickness")
 if _CHUNKS > 1:
-    _CHAIN = Study([{**_FE_CFG, "chunk": k, "chunks": _CHUNKS} for k in range(_CHUNKS)],
+    _CHAIN = Study([{**_CHAIN_CFG, "chunk": k, "chunks": _CHUNKS} for k in range(_CHUNKS)],
                    inputs=["contact_laws/tubes_al6061"], chunks=_CHUNKS,
                    merge="granular.studies.fe_dynamics:merge_chain")
 else:
-    _CHAIN = Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"])
+    _CHAIN = Study(_CHAIN_CFG, inputs=["contact_laws/tubes_al6061"])
 
 # mu(16) (Zhang sec. 4.1.3.1) and the paper rows @fe where the set probes tube 16
 _MU16 = int(_FE_CFG["probe"]) == 16
@@ -33,6 +42,8 @@ _SWITCHES = bool(_FE_CFG["switches"])
 # where the set names its R/t: the full set; its table takes R/t = 20 from the chain
 _THICK = bool(_FE_CFG.get("thickness"))
 _VALUES = ["chain", "thickness"] if _THICK else ["chain"]
+# the renderer's first-hump reading beside the others: ch4_hc's threshold
+_HUMP = [float(config["ch4_hc"]["chain"]["hump_threshold"])]
 
 target(
     "fe_dynamics",
@@ -41,8 +52,10 @@ target(
     # point-mass routes use the kernel), before the many short chain studies
     priority=10,
     studies={"chain": _CHAIN,
-             **({"switches": Study(_FE_CFG, inputs=["chain"])} if _SWITCHES else {}),
-             **({"thickness": Study(_FE_CFG, inputs=["contact_laws/tubes_al6061"])}
+             **({"switches": Study(_cfg_without("chunks", "thickness"), inputs=["chain"])}
+                if _SWITCHES else {}),
+             **({"thickness": Study(_cfg_without("chunks", "cases", "switches"),
+                                    inputs=["contact_laws/tubes_al6061"])}
                 if _THICK else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                    subcategory="FE against DEM"),
@@ -51,12 +64,12 @@ target(
                                 paper=True, subcategory="FE against DEM")} if _MU16 else {}),
              # Table 7's records with both readings of mu(16) marked
              **({"thickness": Figure(_VALUES, {"scene": "fe_dynamics", "kind": "numerics"},
-                                     paper=True, subcategory="FE against DEM")}
+                                     paper=True, args=_HUMP, subcategory="FE against DEM")}
                 if _THICK else {})},
     tables={"model_error": Table(["chain"], func="model_error_table"),
             **({"switches": Table(["switches"], func="switches_table")} if _SWITCHES
                else {}),
-            **({"thickness": Table(_VALUES, func="thickness_table", paper=True)}
+            **({"thickness": Table(_VALUES, func="thickness_table", paper=True, args=_HUMP)}
                if _THICK else {})},
     values=Values(_VALUES) if _MU16 else None,
     paper=paper_values_of("ch4_hc") if _MU16 else None,

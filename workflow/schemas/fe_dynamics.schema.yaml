@@ -33,8 +33,7 @@ definitions:
             items: {type: number, minimum: 1.5, maximum: 100}
           velocity: {type: number, exclusiveMinimum: 0, maximum: 19.8}
           n_through: {type: integer, minimum: 1, maximum: 6}
-          hump_threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-        required: [r_over_t, velocity, n_through, hump_threshold]
+        required: [r_over_t, velocity, n_through]
         additionalProperties: false
       switches:
         type: array

@@ -1,9 +1,10 @@
-"""Figure and table of the FE-vs-DEM study (issue 22, phase 2; the dataset of
-:func:`granular.studies.fe_dynamics.chain`).
+"""Figures, tables and paper values of the FE-vs-DEM studies (issue 22; the datasets of
+:mod:`granular.studies.fe_dynamics`: ``chain``, ``switches``, ``thickness``).
 
-The model error of each point-mass route, ``(DEM - FE) / FE``, on Chapter 4.1's reduced
-tube chain, against each route's CPU time. A renderer never simulates: every number is
-read from the dataset.
+The model error of each point-mass route, ``(DEM - FE) / FE``, on Chapter 4.1's tube
+chain against each route's CPU time; the full set's mu(16) against velocity and Table 7
+against R/t. A renderer never simulates: every number is read from the datasets (Table
+7's readings of the peaks from their stored low-passed forces).
 """
 
 from __future__ import annotations
@@ -209,116 +210,116 @@ def mu16(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Pa
     return save(fig, stem)
 
 
-def _thickness_rows(ds: xr.Dataset, thick: xr.Dataset) -> list[dict]:
-    """Table 7's rows, R/t ascending: per route (``fe``, ``tabulated``, ``power``) mu(16)
-    in three readings of the low-passed forces: the run maxima (``<route>``, the chain
-    study's reading), the first humps (``<route>_hump``) and the incident peaks before
-    the wall's reflection (``<route>_incident``,
-    :func:`granular.measures.humps.before_reflection`; NaN where they overlap), and the
-    incident window's end ``<route>_t_wall`` [s]; ``fe_raw``, ``cpu_fe``, ``elements``,
-    ``energy_error``, ``n_through``. From the ``thickness`` study, and the R/t of the
-    ``chain`` study (the PTFE sphere at the thickness study's velocity) where it has
-    that velocity and R/t is not among the thickness study's."""
-    from granular.measures.humps import before_reflection, first_hump
+def _thickness_rows(ds: xr.Dataset, thick: xr.Dataset, hump: float | None = None
+                    ) -> list[dict]:
+    """Table 7's rows, R/t ascending, from the ``thickness`` study and, for the chain's
+    own R/t, the ``chain`` study (the PTFE sphere at the thickness study's velocity)
+    where it has that velocity and the thickness study lacks that R/t.
+
+    Per route (``fe``, ``tabulated``, ``power``) mu(16) in the readings of the low-passed
+    forces: the run maxima (``<route>``, the chain study's reading), the incident peaks
+    before the pulse is at the wall (``<route>_incident``,
+    :func:`granular.measures.reflection.before_reflection`, NaN where they overlap) and,
+    with ``hump`` (a threshold), the first humps (``<route>_hump``,
+    :func:`granular.measures.reflection.first_hump_peak`). Also ``fe_raw``, ``cpu_fe``
+    [s], ``elements``, ``energy_error``, ``n_through``, and for the figure ``t``
+    ``{route: ndarray (R,)}`` [s], ``force`` ``{route: ndarray (R, N)}`` [N], ``probe``,
+    and per route the samples of
+    tube N's run maximum and incident peak and the incident window's end [s]
+    (``marks``)."""
+    from granular.measures.reflection import before_reflection, first_hump_peak
 
     routes = [str(r) for r in thick.route.values]
-    v, thr = float(thick.attrs["velocity"]), float(thick.attrs["hump_threshold"])
 
-    def readings(x: xr.Dataset, t: np.ndarray, probe: int) -> dict:
-        out = {}
+    def readings(x: xr.Dataset, t: np.ndarray, probe: int, n_through: int) -> dict:
+        out = {"t": {}, "force": {}, "marks": {}, "probe": probe, "n_through": n_through,
+               "fe_raw": float(x.ratio_raw.sel(route="fe")),
+               "cpu_fe": float(x.cpu_time.sel(route="fe")),
+               "elements": int(x.fe_elements), "energy_error": float(x.fe_energy_error)}
         for r in routes:
             f = x.force_lp.sel(route=r).values
-            ok = np.isfinite(f[:, 0])
-            tt, f = t[ok], f[ok]
+            ok = np.isfinite(f[:, 0])  # a shorter record's tail is NaN
+            f = f[ok]
+            out["t"][r], out["force"][r] = t[ok], f
             out[r] = float(x.ratio_lp.sel(route=r))
-            out[f"{r}_hump"] = (first_hump(tt, f[:, probe - 1], thr).peak
-                                / first_hump(tt, f[:, 0], thr).peak)
-            fn, tw = before_reflection(tt, f[:, probe - 1], f[:, -1])
-            f1, _ = before_reflection(tt, f[:, 0], f[:, -1])
-            out[f"{r}_incident"], out[f"{r}_t_wall"] = fn / f1, tw
-        return {**out, "fe_raw": float(x.ratio_raw.sel(route="fe")),
-                "cpu_fe": float(x.cpu_time.sel(route="fe")),
-                "elements": float(x.fe_elements), "energy_error": float(x.fe_energy_error)}
+            fn, tw, kn = before_reflection(t[ok], f[:, probe - 1], f[:, -1])
+            f1, _, _ = before_reflection(t[ok], f[:, 0], f[:, -1])
+            out[f"{r}_incident"] = fn / f1
+            out["marks"][r] = {"max": int(np.argmax(f[:, probe - 1])), "incident": kn,
+                               "t_wall": tw, "finite": bool(np.isfinite(fn))}
+            if hump is not None:
+                out[f"{r}_hump"] = (first_hump_peak(t[ok], f[:, probe - 1], hump)
+                                    / first_hump_peak(t[ok], f[:, 0], hump))
+        return out
 
-    rows = {float(rt): {**readings(thick.sel(r_over_t=rt), thick.time.values,
-                                   int(thick.attrs["probe"])),
-                        "n_through": int(thick.attrs["n_through"])}
+    rows = {float(rt): readings(thick.sel(r_over_t=rt), thick.time.values,
+                                int(thick.attrs["probe"]), int(thick.attrs["n_through"]))
             for rt in thick.r_over_t.values}
+    v = float(thick.attrs["velocity"])
     rt0 = float(ds.attrs["r_over_t"])
     if rt0 not in rows and v in ds.velocity.values.astype(float):
         x = ds.sel(velocity=v, impactor="sphere")
-        rows[rt0] = {**readings(x, ds.time.values, int(ds.attrs["probe"])),
-                     "n_through": int(x.n_through)}
+        rows[rt0] = readings(x, ds.time.values, int(ds.attrs["probe"]), int(x.n_through))
     return [{"r_over_t": rt, **rows[rt]} for rt in sorted(rows)]
 
 
-def thickness(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
+def thickness(hump: float, ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
               paper: dict | None = None) -> list[Path]:
     """Table 7's records (Zhang sec. 4.1.3.2): per R/t the low-passed particle forces of
-    tubes 1 and N against time, FE and point masses (tabulated calibration), with each
-    route's three readings of the peak of tube N marked (the run maximum, the incident
-    peak before the wall's reflection, the first hump) and the FE's incident window's
-    end, and mu(16) of the readings beside the text's in the panel's title.
+    tubes 1 and N against time, FE and point masses (tabulated calibration), with tube
+    N's run maximum and incident peak marked (:func:`_thickness_rows`), the FE's
+    incident window's end, and mu(16) of the three readings beside the text's in the
+    panel's title.
 
     Parameters
     ----------
+    hump : float
+        Threshold of the first-hump reading (ch4_hc's ``chain.hump_threshold``).
     ds, thick : xarray.Dataset
         The ``chain`` study of the full set and the ``thickness`` study.
     stem : str or Path
         Output path without suffix.
     paper : dict, optional
         ``{id: {value}}`` of the Chapter 4 entries (config/paper_values.yaml).
-    """
-    from granular.measures.humps import before_reflection, first_hump
 
-    rows = _thickness_rows(ds, thick)
+    Returns
+    -------
+    list of Path
+        The PNG and the PDF.
+    """
+    rows = _thickness_rows(ds, thick, hump)
     v = float(thick.attrs["velocity"])
-    thr = float(thick.attrs["hump_threshold"])
-    probe = int(thick.attrs["probe"])
-    n = len(rows)
-    fig, axes = plt.subplots(n, 1, figsize=(8.0, 2.1 * n + 0.6), squeeze=False,
-                             layout="constrained")
+    fig, axes = plt.subplots(len(rows), 1, figsize=(8.0, 2.1 * len(rows) + 0.6),
+                             squeeze=False, layout="constrained")
     for ax, r in zip(axes[:, 0], rows, strict=True):
-        rt = r["r_over_t"]
-        if rt in thick.r_over_t.values.astype(float):
-            x, t = thick.force_lp.sel(r_over_t=rt), thick.time.values
-        else:
-            x, t = ds.force_lp.sel(velocity=v, impactor="sphere"), ds.time.values
-        pr = min(probe, x.sizes["particle"])
+        pr = r["probe"]
         for route, ls in (("fe", "-"), ("tabulated", "--")):
-            f = x.sel(route=route).values
-            ok = np.isfinite(f[:, 0])
+            t, f, mk = 1e3 * r["t"][route], r["force"][route], r["marks"][route]
             for p_, c in ((1, "0.55"), (pr, "C0" if route == "fe" else "C3")):
-                y = f[ok, p_ - 1]
-                ax.plot(1e3 * t[ok], y, ls=ls, color=c, lw=1.0,
+                ax.plot(t, f[:, p_ - 1], ls=ls, color=c, lw=1.0,
                         label=f"{ROUTE_LABELS[route]}, tube {p_}")
-            y = f[ok, pr - 1]
-            h = first_hump(t[ok], y, thr)
-            k = int(np.argmax(y))
-            ax.plot(1e3 * h.t_peak, h.peak, "v", color="k", ms=6, mfc="none")
-            ax.plot(1e3 * t[ok][k], y[k], "^", color="k", ms=6, mfc="none")
-            inc, tw = before_reflection(t[ok], y, f[ok, -1])
-            if np.isfinite(inc):
-                ki = int(np.argmax(y[:int(np.searchsorted(t[ok], tw)) + 1]))
-                ax.plot(1e3 * t[ok][ki], inc, "o", color="k", ms=8, mfc="none")
+            y = f[:, pr - 1]
+            ax.plot(t[mk["max"]], y[mk["max"]], "^", color="k", ms=6, mfc="none")
+            if mk["finite"]:
+                ax.plot(t[mk["incident"]], y[mk["incident"]], "o", color="k", ms=8,
+                        mfc="none")
             if route == "fe":
-                ax.axvline(1e3 * tw, color="C0", ls=":", lw=1.0)
-        text = ((paper or {}).get(f"ch4.t7.rt{rt:g}") or {}).get("value")
-        ax.set_title(f"R/t = {rt:g}: mu(16) run maxima / incident / first humps: FE "
-                     f"{r['fe']:.3g} / {r['fe_incident']:.3g} / {r['fe_hump']:.3g}, point "
-                     f"masses {r['tabulated']:.3g} / {r['tabulated_incident']:.3g} / "
+                ax.axvline(1e3 * mk["t_wall"], color="C0", ls=":", lw=1.0)
+        text = ((paper or {}).get(f"ch4.t7.rt{r['r_over_t']:g}") or {}).get("value")
+        ax.set_title(f"R/t = {r['r_over_t']:g}: mu(16) run maxima / incident / first humps: "
+                     f"FE {r['fe']:.3g} / {r['fe_incident']:.3g} / {r['fe_hump']:.3g}, "
+                     f"point masses {r['tabulated']:.3g} / {r['tabulated_incident']:.3g} / "
                      f"{r['tabulated_hump']:.3g}" + (f"; text {float(text):.3g}" if text
                                                      else ""),
                      loc="left", fontsize="small")
         ax.set_ylabel("particle force [N]")
     axes[-1, 0].set_xlabel("time since impact [ms]")
+    pr = rows[-1]["probe"]
     h = axes[0, 0].get_legend_handles_labels()[0][:4]
-    h += [plt.Line2D([], [], color="k", marker="v", mfc="none", ls="none",
-                     label=f"first hump of tube {probe} (above {thr:g} of its maximum)"),
-          plt.Line2D([], [], color="k", marker="^", mfc="none", ls="none",
-                     label=f"run maximum of tube {probe}"),
+    h += [plt.Line2D([], [], color="k", marker="^", mfc="none", ls="none",
+                     label=f"run maximum of tube {pr}"),
           plt.Line2D([], [], color="k", marker="o", ms=8, mfc="none", ls="none",
-                     label=f"incident peak of tube {probe} (before the last tube's peak)"),
+                     label=f"incident peak of tube {pr} (before the last tube's peak)"),
           plt.Line2D([], [], color="C0", ls=":", label="FE: the last tube's peak")]
     fig.legend(handles=h, loc="outside lower center", ncol=2, fontsize="small",
                frameon=False)
@@ -328,23 +329,31 @@ def thickness(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
     return save(fig, stem)
 
 
-def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
+def thickness_table(hump: float, ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
                     paper: dict | None = None) -> pd.DataFrame:
     """Table 7 (Zhang sec. 4.1.3.2) rebuilt in FE: mu(16) against R/t at one velocity,
-    the PTFE sphere impactor; the text's (3D ABAQUS/Explicit) value beside the FE and
-    the point-mass routes, and the FE's cost and checks.
+    the PTFE sphere impactor, in the readings of :func:`_thickness_rows`; the text's
+    (3D ABAQUS/Explicit) value beside the FE and the point-mass routes, and the FE's
+    cost and checks.
 
     Parameters
     ----------
+    hump : float
+        Threshold of the first-hump reading (ch4_hc's ``chain.hump_threshold``).
     ds, thick : xarray.Dataset
         The ``chain`` study of the full set and the ``thickness`` study.
     stem : str or Path
         Output path without suffix.
     paper : dict, optional
         ``{id: {value}}`` of the Chapter 4 entries (config/paper_values.yaml).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The table (also written as ``stem.csv`` and ``stem.md``).
     """
     out = []
-    for r in _thickness_rows(ds, thick):
+    for r in _thickness_rows(ds, thick, hump):
         text = ((paper or {}).get(f"ch4.t7.rt{r['r_over_t']:g}") or {}).get("value")
         t = np.nan if text is None else float(text)
         out.append({"R/t": r["r_over_t"], "text mu(16)": t, "FE": r["fe"],
@@ -368,9 +377,9 @@ def thickness_table(ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
             f"incident: the largest values before tube {int(a['count'])}'s force peaks "
             f"(the pulse at the wall; empty where the incident pulse and its reflection "
             f"overlap at tube {int(a['probe'])}, so that its force still rises then); "
-            f"first humps: the peaks of the first humps above {a['hump_threshold']:g} of "
-            f"each record's maximum (ch4_hc's reading; in FE a precursor can be that "
-            f"hump); FE raw maxima: unfiltered. FE: plane-strain six-node "
+            f"first humps: the peaks of the first humps above {hump:g} of each record's "
+            f"maximum (ch4_hc's reading; in FE a precursor can be that hump); FE raw "
+            f"maxima: unfiltered. FE: plane-strain six-node "
             f"triangles of every tube (granular.fe_dynamics), the sphere on the 3D "
             f"sphere-cylinder law spread over the tube's length; point masses on the "
             f"static calibration ({a['calibration']}). The R/t = "
@@ -384,27 +393,27 @@ def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
     the text's mu(16) ids (sec. 4.1.3.1, Table 7's R/t = 20 at 1 m/s): the low-passed
     F_16 / F_1 of the FE, where the dataset is the text's chain (the full set); none
     for a shorter chain, whose F_N / F_1 is another quantity. With the ``thickness``
-    study (``thick``), Table 7's other R/t by the route ``@fe`` (run maxima) and every
-    R/t by ``@fe_incident`` (the incident peaks before the wall's reflection, where
-    they do not overlap it)."""
+    study (``thick``) of that chain at 1 m/s, Table 7's other R/t by the route ``@fe``
+    (run maxima) and every R/t by ``@fe_incident`` (the incident peaks before the pulse
+    is at the wall, where they do not overlap its reflection)."""
     from granular.figures.ch4_hc import MU16_KEYS
 
     if not _is_mu16(ds):
         return {}
     out: dict = {}
-    if thick is not None and int(thick.attrs["count"]) == 20 and int(
-            thick.attrs["probe"]) == 16 and float(thick.attrs["velocity"]) == 1.0:
-        lp = f"{ds.attrs['lowpass'] / 1e3:g} kHz"
+    fc = ds.attrs["lowpass"] / 1e3
+    if thick is not None and (int(thick.attrs["count"]), int(thick.attrs["probe"]),
+                              float(thick.attrs["velocity"])) == (20, 16, 1.0):
         for r in _thickness_rows(ds, thick):
             base = (f"plane-strain FE of every body (granular.fe_dynamics), PTFE sphere "
                     f"impactor, {r['n_through']} elements through the wall; F_16/F_1 of the "
-                    f"forces low-passed at {lp}")
+                    f"forces low-passed at {fc:g} kHz")
             if r["r_over_t"] != float(ds.attrs["r_over_t"]):  # the chain's own: below
                 out[f"ch4.t7.rt{r['r_over_t']:g}@fe"] = {
                     "value": r["fe"],
-                    "note": (f"{base}, run maxima (first humps {r['fe_hump']:.4g}, raw "
-                             f"{r['fe_raw']:.4g}); point masses on the tabulated "
-                             f"calibration, the same reading: {r['tabulated']:.4g}")}
+                    "note": (f"{base}, run maxima (raw {r['fe_raw']:.4g}); point masses on "
+                             f"the tabulated calibration, the same reading: "
+                             f"{r['tabulated']:.4g}")}
             if np.isfinite(r["fe_incident"]):  # none where incident and reflection overlap
                 out[f"ch4.t7.rt{r['r_over_t']:g}@fe_incident"] = {
                     "value": r["fe_incident"],
@@ -412,7 +421,6 @@ def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
                              f"(before the wall's reflection); point masses on the "
                              f"tabulated calibration, the same reading: "
                              f"{r['tabulated_incident']:.4g}")}
-    fc = ds.attrs["lowpass"] / 1e3
     for imp, route in (("sphere", "fe"), ("tube", "fe_tube_impactor")):
         for x in ds.velocity.values.astype(float):
             key = MU16_KEYS.get(float(x))

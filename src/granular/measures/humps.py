@@ -32,7 +32,7 @@ import numpy as np
 
 from granular.measures.waves import crossing_width
 
-__all__ = ["Hump", "before_reflection", "first_hump", "hump_width", "READINGS", "reading"]
+__all__ = ["Hump", "first_hump", "hump_width", "READINGS", "reading"]
 
 #: the two readings of a hump's peak: its maximum above the threshold, its first local
 #: maximum
@@ -173,28 +173,3 @@ def hump_width(t: np.ndarray, y: np.ndarray, hump: Hump, fraction: float,
     t_lead = seg_t[i - 1] + (thr - seg[i - 1]) * (seg_t[i] - seg_t[i - 1]) / (
         seg[i] - seg[i - 1])
     return 2.0 * (hump.t_peak - float(t_lead))
-
-
-def before_reflection(t: np.ndarray, y: np.ndarray, end: np.ndarray) -> tuple[float, float]:
-    """The incident peak of a probe's record on a chain that ends on a wall: the largest
-    value of ``y`` up to the time the last particle's record ``end`` peaks (the pulse at
-    the wall, whose reflection reaches the probe only later).
-
-    Parameters
-    ----------
-    t, y, end : ndarray, shape (R,)
-        Uniform record times [s], the probe's record and the last particle's.
-
-    Returns
-    -------
-    (float, float)
-        The peak and the window's end [s]; the peak is NaN where ``y`` still rises at
-        the window's end (the incident pulse and its reflection overlap at the probe,
-        so no value is the incident one's alone).
-    """
-    y = np.asarray(y, dtype=float)
-    kw = int(np.argmax(end))
-    k = int(np.argmax(y[:kw + 1]))
-    if k == kw and kw + 1 < y.size and y[kw + 1] > y[kw]:
-        return float("nan"), float(t[kw])
-    return float(y[k]), float(t[kw])

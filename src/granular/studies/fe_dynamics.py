@@ -57,7 +57,6 @@ from granular.base.errors import SceneError
 from granular.base.materials import Material, load_materials
 from granular.fe_dynamics.ch4 import hc_chain, lowpass, sphere_striker
 from granular.io.dataset import study_attrs
-from granular.measures.humps import first_hump
 from granular.measures.instrument import sensor_particle_force
 from granular.mechanics.calibrated import geometry_of
 from granular.numerics.integrate import run
@@ -66,8 +65,7 @@ from granular.studies import ch4_hc
 from granular.studies.common import TIMING, integer, join_chunks
 
 __all__ = ["check_config", "chain", "fe_run", "measures", "merge_chain", "momentum_of",
-           "switches", "thickness", "hump_measures", "HUMP_QUANTITIES", "IMPACTORS",
-           "QUANTITIES", "ROUTES", "SWITCHES"]
+           "switches", "thickness", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
 
 IMPACTORS = ("tube", "sphere")
 #: the FE first, then the DEM routes (the calibration's two forms, ch4_hc.FORMS)
@@ -166,33 +164,6 @@ def measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
             "f1_raw": r1, "fn_raw": rn, "ratio_raw": rn / r1}
 
 
-#: the first-hump reading of the thickness study (ch4_hc's reading of Table 7): the
-#: incident pulse's peak, before a reflection from the wall can exceed it
-HUMP_QUANTITIES = (
-    ("f1_hump", "N", "first-hump peak particle force of tube 1, low-passed"),
-    ("fn_hump", "N", "first-hump peak particle force of tube N, low-passed"),
-    ("ratio_hump", "1", "F_N / F_1, first-hump peaks, low-passed"),
-)
-
-
-def hump_measures(t: np.ndarray, contact_force: np.ndarray, probe: int, fc: float,
-                  fraction: float) -> dict[str, float]:
-    """The first-hump peaks of tubes 1 and N (:func:`granular.measures.humps.first_hump`
-    above ``fraction`` of each record's maximum) of the particle forces low-passed at
-    ``fc`` [Hz], and their ratio: ``{name: value}`` for :data:`HUMP_QUANTITIES`. Arrays
-    as in :func:`measures`; NaN where a hump is cut by the end of the record."""
-    lp = lowpass(t, sensor_particle_force(contact_force[:, :-1], contact_force[:, 1:]), fc)
-
-    def peak(y: np.ndarray) -> float:
-        try:
-            return first_hump(t, y, fraction).peak
-        except ValueError:  # its maximum is the record's last sample: not a reading
-            return float("nan")
-
-    f1, fn = peak(lp[:, 0]), peak(lp[:, probe - 1])
-    return {"f1_hump": f1, "fn_hump": fn, "ratio_hump": fn / f1}
-
-
 def momentum_of(sc: dict, table: dict[str, Material], v: float) -> float:
     """The impactor's momentum M v [N s], M = (M/m) m with m the tube's mass (as
     ``ch4_hc.chain_scene`` sets it)."""
@@ -265,6 +236,89 @@ def fe_run(sc: dict, table: dict[str, Material], count: int, v: float, n_through
                     dt_factor=dt_factor, **(switch or {}))
 
 
+#: the FE run's numbers kept per run: (units, long name)
+FE_VARS = {
+    "dt": ("s", "FE time step (stable step x safety)"),
+    "steps": ("1", "FE steps"),
+    "elements": ("1", "FE elements (six-node triangles) of the chain"),
+    "energy_error": ("1", "FE energy balance error max |E(t) - E(0)| / E(0)"),
+    "transit_time_min": ("s", "smallest element's dilatational transit time"),
+    "stability_safety": ("1", "FE step over the element-frequency stable bound"),
+    "patch": ("m", "half-width of the sphere striker's loaded patch"),
+    "ns_per_element_step": ("ns", "FE wall time per element and step"),
+}
+
+
+def _route_run(route: str, sc: dict, cal: xr.Dataset, block: dict,
+               table: dict[str, Material], count: int, v: float, n_through: int,
+               duration: float, impactor: str, key: dict, dem_results: list, hashes: list
+               ) -> tuple[np.ndarray, np.ndarray, float, dict | None]:
+    """One run of a route on the scene of the ``chain`` block ``sc`` (its R/t): the FE
+    (:func:`fe_run`) or a point-mass route (``ch4_hc.chain_scene`` on the calibration
+    ``cal`` with the ch4_hc block ``block``). Appends the DEM run to ``dem_results`` and
+    the run's hash (the FE's from its info and ``key``) to ``hashes``.
+
+    Returns
+    -------
+    (ndarray, ndarray, float, dict or None)
+        Record times [s], shape (R,); contact forces [N], shape (R, count + 1); the
+        run's CPU time [s]; the FE's numbers of :data:`FE_VARS` (None for the DEM).
+    """
+    t0 = time.process_time()
+    if route == "fe":
+        res = fe_run(sc, table, count, v, n_through, duration, impactor)
+        info = res.info
+        fe = {k: float(info[k]) for k in ("dt", "steps", "elements", "energy_error",
+                                          "ns_per_element_step", "transit_time_min")}
+        fe["stability_safety"] = float(info["safety"])
+        fe["patch"] = float(info["striker_patch"]) if impactor == "sphere" else np.nan
+        hashes.append(hashlib.sha256(json.dumps({"fe": info, **key}, sort_keys=True,
+                                                default=str).encode()).hexdigest())
+        return res.t, res.contact_force, time.process_time() - t0, fe
+    raw, _m = ch4_hc.chain_scene(cal, block, table[sc["material"]], float(sc["r_over_t"]),
+                                 count, v, float(sc["mass_ratio"]), route, duration,
+                                 materials=table)
+    s = build_scene(raw, table)
+    r = run(s.system, s.duration, s.record, s.numerics)
+    dem_results.append(r)
+    hashes.append(s.hash)
+    return r.time, r.contact_force[:, :count + 1], time.process_time() - t0, None
+
+
+def _quantity_vars(dims: tuple[str, ...], q: dict, cpu: np.ndarray, fe_vars: dict,
+                   fc: float) -> dict:
+    """The data variables both studies write: each quantity of :data:`QUANTITIES` over
+    ``dims + ("route",)``, its DEM routes' model error over ``dims + ("dem_route",)``,
+    the CPU time, and the FE's numbers of :data:`FE_VARS` over ``dims``."""
+    data = {}
+    for name, units, long_name in QUANTITIES:
+        lname = long_name.replace("low-passed", f"low-passed at {fc:g} Hz")
+        data[name] = ((*dims, "route"), q[name], {"units": units, "long_name": lname})
+        fe = q[name][..., :1]
+        data[f"err_{name}"] = ((*dims, "dem_route"), (q[name][..., 1:] - fe) / fe,
+                               {"units": "1", "long_name": f"model error (DEM - FE) / FE of: "
+                                                          f"{lname}"})
+    data["cpu_time"] = ((*dims, "route"), cpu,
+                        {"units": "s", "long_name": "CPU time of the run (process time; FE: "
+                                                    "mesh, assembly and run)", **TIMING})
+    for k, (units, long_name) in FE_VARS.items():
+        extra = TIMING if k == "ns_per_element_step" else {}
+        data[f"fe_{k}"] = (dims, fe_vars[k], {"units": units, "long_name": long_name,
+                                              **extra})
+    return data
+
+
+def _route_coords() -> dict:
+    """The ``route`` and ``dem_route`` coordinates of both studies."""
+    return {
+        "route": ("route", list(ROUTES), {"units": "1", "long_name": "model: fe (plane-strain "
+                  "FE of every body) or a point-mass route on the static calibration "
+                  "(tabulated curve, fitted power law)"}),
+        "dem_route": ("dem_route", list(ROUTES[1:]), {"units": "1", "long_name":
+                      "point-mass route on the static calibration"}),
+    }
+
+
 def _warm_up(sc: dict, mat: Material, cal: xr.Dataset, table: dict[str, Material]) -> None:
     """One tiny run of each solver, untimed, so that no route's CPU time holds numba's
     compilation or loading of its cache."""
@@ -318,9 +372,7 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     nv, ni, nr = len(cases), len(IMPACTORS), len(ROUTES)
     q = {name: np.full((nv, ni, nr), np.nan) for name, _, _ in QUANTITIES}
     cpu = np.full((nv, ni, nr), np.nan)
-    fe_vars = {k: np.full((nv, ni), np.nan) for k in (
-        "dt", "steps", "elements", "energy_error", "transit_time_min", "stability_safety",
-        "ns_per_element_step", "patch")}
+    fe_vars = {k: np.full((nv, ni), np.nan) for k in FE_VARS}
     series = np.full((nv, ni, nr, 0, count), np.nan)
     dem_results, hashes = [], []
     _warm_up(sc, mat, cal, table)
@@ -329,31 +381,12 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         for ii, imp in enumerate(IMPACTORS):
             block = _chain_block(sc, imp)
             for ir, route in enumerate(ROUTES):
-                t0 = time.process_time()
-                if route == "fe":
-                    res = fe_run(sc, table, count, v, int(case["n_through"]), duration, imp)
-                    tt, F = res.t, res.contact_force
-                    info = res.info
-                    for k in ("dt", "steps", "elements", "energy_error",
-                              "ns_per_element_step"):
-                        fe_vars[k][iv, ii] = float(info[k])
-                    fe_vars["transit_time_min"][iv, ii] = float(info["transit_time_min"])
-                    fe_vars["stability_safety"][iv, ii] = float(info["safety"])
-                    fe_vars["patch"][iv, ii] = (float(info["striker_patch"])
-                                                if imp == "sphere" else np.nan)
-                    hashes.append(hashlib.sha256(json.dumps(
-                        {"fe": info, "case": case}, sort_keys=True, default=str
-                    ).encode()).hexdigest())
-                else:
-                    raw, _m = ch4_hc.chain_scene(cal, block, mat, float(sc["r_over_t"]),
-                                                 count, v, float(sc["mass_ratio"]), route,
-                                                 duration, materials=table)
-                    s = build_scene(raw, table)
-                    r = run(s.system, s.duration, s.record, s.numerics)
-                    dem_results.append(r)
-                    hashes.append(s.hash)
-                    tt, F = r.time, r.contact_force[:, :count + 1]
-                cpu[iv, ii, ir] = time.process_time() - t0
+                tt, F, cpu[iv, ii, ir], info = _route_run(
+                    route, sc, cal, block, table, count, v, int(case["n_through"]),
+                    duration, imp, {"case": case}, dem_results, hashes)
+                if info is not None:
+                    for k in FE_VARS:
+                        fe_vars[k][iv, ii] = info[k]
                 for name, val in measures(tt, F, probe, fc, frac,
                                           momentum_of(sc, table, v)).items():
                     q[name][iv, ii, ir] = val
@@ -426,46 +459,14 @@ def _dataset(cfg, cases, q, cpu, fe_vars, series, t_series, dem_results, hashes,
         "velocity": ("velocity", vel, {"units": "m s-1", "long_name": "impact velocity"}),
         "impactor": ("impactor", list(IMPACTORS), {"units": "1", "long_name": "impactor: a "
                      "tube of the chain's section, or the PTFE sphere"}),
-        "route": ("route", list(ROUTES), {"units": "1", "long_name": "model: fe (plane-strain "
-                  "FE of every body) or a point-mass route on the static calibration "
-                  "(tabulated curve, fitted power law)"}),
-        "dem_route": ("dem_route", list(ROUTES[1:]), {"units": "1", "long_name":
-                      "point-mass route on the static calibration"}),
+        **_route_coords(),
         "n_through": ("velocity", [int(c["n_through"]) for c in cases],
                       {"units": "1", "long_name": "FE elements through the tube wall"}),
         "time": ("time", t_series, {"units": "s", "long_name": "time since impact"}),
         "particle": ("particle", np.arange(1, int(cfg["count"]) + 1),
                      {"units": "1", "long_name": "tube number from the impactor"}),
     }
-    data = {}
-    for name, units, long_name in QUANTITIES:
-        lname = long_name.replace("low-passed", f"low-passed at {fc:g} Hz")
-        data[name] = (("velocity", "impactor", "route"), q[name],
-                      {"units": units, "long_name": lname})
-        fe = q[name][:, :, :1]
-        data[f"err_{name}"] = (("velocity", "impactor", "dem_route"),
-                               (q[name][:, :, 1:] - fe) / fe,
-                               {"units": "1", "long_name": f"model error (DEM - FE) / FE of: "
-                                                          f"{lname}"})
-    data["cpu_time"] = (("velocity", "impactor", "route"), cpu,
-                        {"units": "s", "long_name": "CPU time of the run (process time; FE: "
-                                                    "mesh, assembly and run)", **TIMING})
-    fe_meta = {
-        "dt": ("s", "FE time step (stable step x safety)"),
-        "steps": ("1", "FE steps"),
-        "elements": ("1", "FE elements (six-node triangles) of the chain"),
-        "energy_error": ("1", "FE energy balance error max |E(t) - E(0)| / E(0)"),
-        "transit_time_min": ("s", "smallest element's dilatational transit time"),
-        "stability_safety": ("1", "FE step over the element-frequency stable bound"),
-        "patch": ("m", "half-width of the sphere striker's loaded patch"),
-    }
-    for k, (units, long_name) in fe_meta.items():
-        data[f"fe_{k}"] = (("velocity", "impactor"), fe_vars[k],
-                           {"units": units, "long_name": long_name})
-    data["fe_ns_per_element_step"] = (("velocity", "impactor"),
-                                      fe_vars["ns_per_element_step"],
-                                      {"units": "ns", "long_name": "FE wall time per element "
-                                                                   "and step", **TIMING})
+    data = _quantity_vars(("velocity", "impactor"), q, cpu, fe_vars, fc)
     data["force_lp"] = (("velocity", "impactor", "route", "time", "particle"), series,
                         {"units": "N", "long_name": f"particle force low-passed at {fc:g} Hz"})
     ds = xr.Dataset(data, coords=coords)
@@ -586,18 +587,20 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
 
 def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
               ) -> xr.Dataset:
-    """Table 7 (Zhang sec. 4.1.3.2) in FE: mu(16) of the chain at each wall thickness of
-    ``cfg["thickness"]["r_over_t"]`` at ``velocity``, struck by the PTFE sphere (the
-    text's FE impactor), the FE beside the point-mass routes on the same calibration.
+    """Table 7 (Zhang sec. 4.1.3.2) in FE: the chain at each wall thickness of
+    ``cfg["thickness"]["r_over_t"]`` at one velocity, struck by the PTFE sphere (the
+    text's FE impactor), the FE beside the point-mass routes on the same calibration;
+    the same runs and measures as :func:`chain`'s sphere runs at those R/t.
 
-    The chain's own R/t (the ``chain`` study's, 20) is not rerun here: the table of
-    :func:`granular.figures.fe_dynamics.thickness_table` takes it from that study.
+    The set's chain study covers the chain's own R/t (20), and the table of
+    :func:`granular.figures.fe_dynamics.thickness_table` takes that row from it, so the
+    full set lists the others only; an R/t listed here is run whatever it is.
 
     Parameters
     ----------
     cfg : dict
-        The set (``count``, ``probe``, ``duration``, ``thickness: {r_over_t: [...],
-        velocity, n_through}``) with the ``chain`` block.
+        The set's ``count``, ``probe``, ``duration`` and ``thickness: {r_over_t: [...],
+        velocity [m/s], n_through}`` with the ``chain`` block.
     materials : dict, optional
         Material table.
     inputs : sequence of str
@@ -607,9 +610,10 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     Returns
     -------
     xarray.Dataset
-        Dimensions ``r_over_t`` and ``route`` (:data:`ROUTES`), ``dem_route``: the
-        quantities of :data:`QUANTITIES`, the DEM routes' model error against the FE,
-        the CPU time, and the FE's step, steps, elements and energy error.
+        Dimensions ``r_over_t``, ``route`` (:data:`ROUTES`), ``dem_route``, ``time`` and
+        ``particle``: the quantities of :data:`QUANTITIES`, the DEM routes' model error
+        against the FE, the CPU time, the FE's numbers of :data:`FE_VARS` and the
+        low-passed particle forces ``force_lp`` [N] (r_over_t, route, time, particle).
     """
     cal, table, sc, count, probe, duration, fc, frac = _setup(
         cfg, materials, inputs, "the tube calibration dataset "
@@ -617,54 +621,34 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     th = cfg["thickness"]
     rts = [float(x) for x in th["r_over_t"]]
     v, n_through = float(th["velocity"]), int(th["n_through"])
-    mat = table[sc["material"]]
     for rt in rts:  # before any run: a missing R/t is refused at once
         try:
             geometry_of(cal, rt)
         except KeyError as exc:
             raise SceneError(f"sets.{cfg.get('set', '')}.thickness.r_over_t",
                              f"{exc.args[0]} ({inputs[0]})") from None
-    thr = float(th["hump_threshold"])
     nt, nr = len(rts), len(ROUTES)
-    q = {name: np.full((nt, nr), np.nan) for name, _, _ in QUANTITIES + HUMP_QUANTITIES}
+    q = {name: np.full((nt, nr), np.nan) for name, _, _ in QUANTITIES}
     cpu = np.full((nt, nr), np.nan)
-    fe_vars = {k: np.full(nt, np.nan) for k in ("dt", "steps", "elements", "energy_error",
-                                                  "stability_safety", "patch")}
+    fe_vars = {k: np.full(nt, np.nan) for k in FE_VARS}
     dem_results, hashes = [], []
     series, t_series = None, None
-    _warm_up(sc, mat, cal, table)
+    _warm_up(sc, table[sc["material"]], cal, table)
     block = _chain_block(sc, "sphere")
     for it, rt in enumerate(rts):
         sc_t = {**sc, "r_over_t": rt}
         for ir, route in enumerate(ROUTES):
-            t0 = time.process_time()
-            if route == "fe":
-                res = fe_run(sc_t, table, count, v, n_through, duration, "sphere")
-                tt, F, info = res.t, res.contact_force, res.info
-                for k in ("dt", "steps", "elements", "energy_error"):
-                    fe_vars[k][it] = float(info[k])
-                fe_vars["stability_safety"][it] = float(info["safety"])
-                fe_vars["patch"][it] = float(info["striker_patch"])
-                hashes.append(hashlib.sha256(json.dumps(
-                    {"fe": info, "r_over_t": rt}, sort_keys=True, default=str
-                ).encode()).hexdigest())
-            else:
-                raw, _m = ch4_hc.chain_scene(cal, block, mat, rt, count, v,
-                                             float(sc["mass_ratio"]), route, duration,
-                                             materials=table)
-                s = build_scene(raw, table)
-                r = run(s.system, s.duration, s.record, s.numerics)
-                dem_results.append(r)
-                hashes.append(s.hash)
-                tt, F = r.time, r.contact_force[:, :count + 1]
-            cpu[it, ir] = time.process_time() - t0
+            tt, F, cpu[it, ir], info = _route_run(
+                route, sc_t, cal, block, table, count, v, n_through, duration, "sphere",
+                {"r_over_t": rt}, dem_results, hashes)
+            if info is not None:
+                for k in FE_VARS:
+                    fe_vars[k][it] = info[k]
             for name, val in measures(tt, F, probe, fc, frac,
                                       momentum_of(sc_t, table, v)).items():
                 q[name][it, ir] = val
-            for name, val in hump_measures(tt, F, probe, fc, thr).items():
-                q[name][it, ir] = val
-            # the low-passed particle forces, on the routes' common record times (the
-            # renderer reads any other reading from them)
+            # the low-passed particle forces on the routes' common record times (the
+            # renderer reads its other readings of the peaks from them)
             lp = lowpass(tt, sensor_particle_force(F[:, :-1], F[:, 1:]), fc)
             if series is None:
                 series = np.full((nt, nr, tt.size, count), np.nan)
@@ -674,44 +658,26 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     coords = {
         "r_over_t": ("r_over_t", rts, {"units": "1", "long_name": "tube radius over wall "
                                                                   "thickness"}),
-        "route": ("route", list(ROUTES), {"units": "1", "long_name": "model: fe (plane-strain "
-                  "FE of every body) or a point-mass route on the static calibration"}),
-        "dem_route": ("dem_route", list(ROUTES[1:]), {"units": "1", "long_name":
-                      "point-mass route on the static calibration"}),
+        **_route_coords(),
         "time": ("time", t_series, {"units": "s", "long_name": "time since impact"}),
         "particle": ("particle", np.arange(1, count + 1),
                      {"units": "1", "long_name": "tube number from the impactor"}),
     }
-    data = {"force_lp": (("r_over_t", "route", "time", "particle"), series,
-                         {"units": "N", "long_name": f"particle force low-passed at {fc:g} Hz"})}
-    for name, units, long_name in QUANTITIES + HUMP_QUANTITIES:
-        lname = long_name.replace("low-passed", f"low-passed at {fc:g} Hz")
-        data[name] = (("r_over_t", "route"), q[name], {"units": units, "long_name": lname})
-        fe = q[name][:, :1]
-        data[f"err_{name}"] = (("r_over_t", "dem_route"), (q[name][:, 1:] - fe) / fe,
-                               {"units": "1", "long_name": f"model error (DEM - FE) / FE of: "
-                                                          f"{lname}"})
-    data["cpu_time"] = (("r_over_t", "route"), cpu,
-                        {"units": "s", "long_name": "CPU time of the run (process time; FE: "
-                                                    "mesh, assembly and run)", **TIMING})
-    for k, (units, long_name) in {
-            "dt": ("s", "FE time step"), "steps": ("1", "FE steps"),
-            "elements": ("1", "FE elements (six-node triangles) of the chain"),
-            "energy_error": ("1", "FE energy balance error max |E(t) - E(0)| / E(0)"),
-            "stability_safety": ("1", "FE step over the element-frequency stable bound"),
-            "patch": ("m", "half-width of the sphere striker's loaded patch")}.items():
-        data[f"fe_{k}"] = (("r_over_t",), fe_vars[k], {"units": units, "long_name": long_name})
+    data = _quantity_vars(("r_over_t",), q, cpu, fe_vars, fc)
+    data["force_lp"] = (("r_over_t", "route", "time", "particle"), series,
+                        {"units": "N", "long_name": f"particle force low-passed at {fc:g} Hz"})
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(study_attrs(dem_results, hashes, "fe_dynamics thickness"))
     ds.attrs.update({
         "set": str(cfg.get("set", "")), "count": count, "probe": probe,
-        "duration": duration, "velocity": v, "n_through": n_through, "hump_threshold": thr,
+        "duration": duration, "velocity": v, "n_through": n_through,
         "mass_ratio": float(sc["mass_ratio"]), "lowpass": fc, "arrival_fraction": frac,
         "h_contact": float(sc["mesh"]["h_contact"]), "grading": float(sc["mesh"]["grading"]),
         "calibration": str(inputs[0]),
         "sphere": ch4_hc.impactor_label(block["impactor"]),
         "dem_energy_error": float(ds.attrs["energy_error"]),
         "fe_energy_error_max": float(np.nanmax(fe_vars["energy_error"])),
+        # refused above it (hc_chain's default), as in the chain study
         "fe_energy_tolerance": 1e-4,
         "model": "FE: plane-strain six-node triangles, total Lagrangian, explicit central "
                  "differences, smoothed-penalty contact (granular.fe_dynamics), struck by "

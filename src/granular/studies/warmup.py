@@ -7,7 +7,7 @@ compilation twice. The workflow runs this module first (rule ``numba_warmup``, w
 the other core runs the FE calibrations, which do not use the kernel); every later
 job then loads the code from the cache.
 
-Run:  python -m granular.studies.warmup [--others] [FLAG]
+Run:  python -m granular.studies.warmup [FLAG]
 
 It integrates tiny versions of the chains the studies integrate, through the same
 calls (``run``, ``run_batch``): a chain of Hertz spheres with each record, the
@@ -15,13 +15,6 @@ fourth-order composition, a plain chain of mixed kinds, a layer-resolving Chapte
 chain, a kirigami lantern chain with its stateful hinges, and a batch. ``FLAG``, if
 given, is written at the end (atomically) with the time of each call. A study that
 reaches a path not covered here compiles that part itself, as without this module.
-
-``--others`` warms the rest of the package's compiled code instead (:func:`warm_others`:
-the FE calibrations' assembly and Cholesky, the elastodynamic FE kernels, the scipy
-reference's force call). The workflow does not run it: each of those is compiled by
-the first job that needs it, with no second job beside it. The test suite runs both
-halves at once before it starts (tests/conftest.py), so that its parallel workers and
-the CI build load all of it from the cache instead of compiling it side by side.
 """
 
 from __future__ import annotations
@@ -98,54 +91,11 @@ def warm() -> list[tuple[str, float]]:
     return out
 
 
-def warm_others() -> list[tuple[str, float]]:
-    """Compile the package's other numba code on tiny cases; returns ``(what, seconds)``
-    per call: a large-rotation compression of a coarse tube section (the FE
-    calibrations, :mod:`granular.mechanics`), a one-tube elastodynamic FE chain struck
-    by a tube and by a sphere (:mod:`granular.fe_dynamics`), and the scipy reference's
-    right-hand side (:func:`granular.numerics.reference.run_reference`)."""
-    from granular.base.materials import Material
-    from granular.fe_dynamics.ch4 import hc_chain, sphere_striker
-    from granular.mechanics import cylinders as cyl
-    from granular.numerics.reference import run_reference
-    from granular.scene.chains import sphere_chain
-
-    al = Material("al", 68.9e9, 2700.0, 0.33)
-    ptfe = Material("ptfe", 0.5e9, 2200.0, 0.46)
-    out: list[tuple[str, float]] = []
-
-    def timed(what: str, fn) -> None:
-        t0 = time.perf_counter()
-        fn()
-        out.append((what, time.perf_counter() - t0))
-
-    a = 0.01905
-    tube = cyl.tube(al, a, a, 8.0)
-    timed("FE calibration", lambda: cyl.compress(tube, np.array([2e-6, 4e-6]),
-                                                 nonlinear=True, h_min=2e-4, n_through=1))
-    fe = {"n": 1, "velocity": 1.0, "r_over_t": 20.0, "material": al, "a": a, "length": a,
-          "duration": 4e-6, "h_contact": 1e-3, "grading": 0.6, "n_through": 1,
-          "lowpass": 2e5, "record_interval": 2e-7}
-    timed("FE chain, tube", lambda: hc_chain(**fe))
-    striker = sphere_striker(ptfe, 0.01588, al, 0.5 * a, 0.01, 1.0, "equivalent")
-    timed("FE chain, sphere", lambda: hc_chain(**fe, striker=striker))
-    steel = Material("steel", 200e9, 7850.0, 0.3)
-    small = sphere_chain(steel, 3, 0.01, 0.1, wall=True)
-    # DOP853 passes the force call C-contiguous states, LSODA and Radau strided views of
-    # theirs: two specializations
-    timed("scipy reference", lambda: run_reference(small, 2e-5, rtol=1e-6))
-    timed("scipy reference, implicit", lambda: [
-        run_reference(small, 2e-5, rtol=1e-4, method=m) for m in ("LSODA", "Radau")])
-    return out
-
-
 def main(argv: list[str] | None = None) -> int:
-    """Warm the cache (``--others``: :func:`warm_others`); write the flag file if given."""
-    args = list(sys.argv[1:] if argv is None else argv)
-    others = "--others" in args
-    args = [a for a in args if a != "--others"]
+    """Warm the cache; write ``argv[0]`` (the flag file) if given."""
+    args = sys.argv[1:] if argv is None else argv
     t0 = time.perf_counter()
-    calls = warm_others() if others else warm()
+    calls = warm()
     lines = [f"{what}: {sec:.2f} s" for what, sec in calls]
     lines.append(f"total: {time.perf_counter() - t0:.2f} s")
     if args:
