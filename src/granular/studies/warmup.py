@@ -91,19 +91,22 @@ def warm() -> list[tuple[str, float]]:
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Warm the cache; write ``argv[0]`` (the flag file) if given."""
+def main(argv: list[str] | None = None, fill=warm,
+         what: str = "numba's cache of the kernel, filled by granular.studies.warmup"
+         ) -> int:
+    """Warm the cache with ``fill`` (:func:`warm`, or another module's, which names
+    itself in ``what``); write ``argv[0]`` (the flag file) if given, headed by ``what``
+    and listing each call's time."""
     args = sys.argv[1:] if argv is None else argv
     t0 = time.perf_counter()
-    calls = warm()
-    lines = [f"{what}: {sec:.2f} s" for what, sec in calls]
+    calls = fill()
+    lines = [f"{name}: {sec:.2f} s" for name, sec in calls]
     lines.append(f"total: {time.perf_counter() - t0:.2f} s")
     if args:
         flag = Path(args[0])
         flag.parent.mkdir(parents=True, exist_ok=True)
         tmp = flag.with_name(f".{flag.name}.tmp")
-        tmp.write_text("numba's cache of the kernel, filled by granular.studies.warmup\n"
-                       + "\n".join(lines) + "\n")
+        tmp.write_text(what + "\n" + "\n".join(lines) + "\n")
         tmp.replace(flag)
     print("\n".join(lines))
     return 0

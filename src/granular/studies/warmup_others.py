@@ -18,9 +18,7 @@ Run:  python -m granular.studies.warmup_others [FLAG]
 
 from __future__ import annotations
 
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
@@ -76,21 +74,12 @@ def warm_others() -> list[tuple[str, float]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Warm the cache; write ``argv[0]`` (the flag file) if given."""
-    args = sys.argv[1:] if argv is None else argv
-    t0 = time.perf_counter()
-    calls = warm_others()
-    lines = [f"{what}: {sec:.2f} s" for what, sec in calls]
-    lines.append(f"total: {time.perf_counter() - t0:.2f} s")
-    if args:
-        flag = Path(args[0])
-        flag.parent.mkdir(parents=True, exist_ok=True)
-        tmp = flag.with_name(f".{flag.name}.tmp")
-        tmp.write_text("numba's cache of the code besides the kernel, filled by "
-                       "granular.studies.warmup_others\n" + "\n".join(lines) + "\n")
-        tmp.replace(flag)
-    print("\n".join(lines))
-    return 0
+    """Warm the cache; write ``argv[0]`` (the flag file) if given (as
+    :func:`granular.studies.warmup.main` does for the kernel)."""
+    from granular.studies import warmup
+
+    return warmup.main(argv, warm_others, "numba's cache of the code besides the kernel, "
+                                          "filled by granular.studies.warmup_others")
 
 
 if __name__ == "__main__":
