@@ -62,7 +62,7 @@ target(
              # the text's mu(16) where the set is its chain (the full set: 20 tubes)
              **({"mu16": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                 paper=True, subcategory="FE against DEM")} if _MU16 else {}),
-             # Table 7's records with both readings of mu(16) marked
+             # Table 7's records, tube 16's run maximum and incident peak marked
              **({"thickness": Figure(_VALUES, {"scene": "fe_dynamics", "kind": "numerics"},
                                      paper=True, args=_HUMP, subcategory="FE against DEM")}
                 if _THICK else {})},
