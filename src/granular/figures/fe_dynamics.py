@@ -334,23 +334,8 @@ def thickness_table(hump: float, ds: xr.Dataset, thick: xr.Dataset, stem: str | 
     """Table 7 (Zhang sec. 4.1.3.2) rebuilt in FE: mu(16) against R/t at one velocity,
     the PTFE sphere impactor, in the readings of :func:`_thickness_rows`; the text's
     (3D ABAQUS/Explicit) value beside the FE and the point-mass routes, and the FE's
-    cost and checks.
-
-    Parameters
-    ----------
-    hump : float
-        Threshold of the first-hump reading (ch4_hc's ``chain.hump_threshold``).
-    ds, thick : xarray.Dataset
-        The ``chain`` study of the full set and the ``thickness`` study.
-    stem : str or Path
-        Output path without suffix.
-    paper : dict, optional
-        ``{id: {value}}`` of the Chapter 4 entries (config/paper_values.yaml).
-
-    Returns
-    -------
-    pandas.DataFrame
-        The table (also written as ``stem.csv`` and ``stem.md``).
+    cost and checks. Parameters as :func:`thickness`; returns the table (also written
+    as ``stem.csv`` and ``stem.md``).
     """
     out = []
     for r in _thickness_rows(ds, thick, hump):

@@ -319,6 +319,48 @@ def _route_coords() -> dict:
     }
 
 
+def _keep_record(series: np.ndarray | None, t_series: np.ndarray | None,
+                 lead: tuple[int, ...], index: tuple[int, ...], tt: np.ndarray,
+                 F: np.ndarray, fc: float) -> tuple[np.ndarray, np.ndarray]:
+    """Store one run's particle forces low-passed at ``fc`` [Hz] in ``series`` (shape
+    ``lead + (R, N)``, made by the first run, whose record times ``t_series`` [s] all
+    runs share: the routes' records share the interval, the first one's length is kept
+    and a shorter record's tail stays NaN) at ``index``; returns ``(series, t_series)``.
+    ``tt``, ``F``: the run's record times and contact forces, shapes (R,), (R, N + 1)."""
+    lp = lowpass(tt, sensor_particle_force(F[:, :-1], F[:, 1:]), fc)
+    if series is None:
+        series, t_series = np.full((*lead, tt.size, lp.shape[1]), np.nan), tt
+    n = min(tt.size, series.shape[-2])
+    series[(*index, slice(0, n))] = lp[:n]
+    return series, t_series
+
+
+def _scene_attrs(cfg: dict, sc: dict, inputs, dem_energy_error: float,
+                 fe_energy_error: np.ndarray) -> dict:
+    """The global attributes both studies write of their scene and checks: the set, the
+    chain, the measures' settings, the mesh, the calibration, the sphere, the DEM's and
+    the FE's worst energy errors and the FE's refusal bound."""
+    return {
+        "set": str(cfg.get("set", "")), "count": int(cfg["count"]),
+        "probe": int(cfg["probe"]), "duration": float(cfg["duration"]),
+        "mass_ratio": float(sc["mass_ratio"]), "lowpass": float(sc["lowpass"]),
+        "arrival_fraction": float(sc["arrival_fraction"]),
+        "h_contact": float(sc["mesh"]["h_contact"]), "grading": float(sc["mesh"]["grading"]),
+        "calibration": str(inputs[0]),
+        "sphere": ch4_hc.impactor_label(_chain_block(sc, "sphere")["impactor"]),
+        "dem_energy_error": float(dem_energy_error),
+        "fe_energy_error_max": float(np.nanmax(fe_energy_error)),
+        # the FE runs are refused above Options.energy_tolerance (hc_chain's default);
+        # energy_error stays the DEM runs' (the report's numerics page bounds it by the
+        # kernel's 1e-6)
+        "fe_energy_tolerance": 1e-4,
+    }
+
+
+#: what both studies need first (their input)
+_CALIBRATION = "the tube calibration dataset (results/contact_laws/tubes_al6061.nc)"
+
+
 def _warm_up(sc: dict, mat: Material, cal: xr.Dataset, table: dict[str, Material]) -> None:
     """One tiny run of each solver, untimed, so that no route's CPU time holds numba's
     compilation or loading of its cache."""
@@ -364,16 +406,15 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         Dimensions ``velocity`` (the cases), ``impactor`` (:data:`IMPACTORS`),
         ``route`` (:data:`ROUTES`), ``dem_route`` (the DEM routes).
     """
-    cal, table, sc, count, probe, duration, fc, frac = _setup(
-        cfg, materials, inputs, "the tube calibration dataset "
-                                "(results/contact_laws/tubes_al6061.nc)")
+    cal, table, sc, count, probe, duration, fc, frac = _setup(cfg, materials, inputs,
+                                                              _CALIBRATION)
     mat = table[sc["material"]]
     cases = _share(cfg)
     nv, ni, nr = len(cases), len(IMPACTORS), len(ROUTES)
     q = {name: np.full((nv, ni, nr), np.nan) for name, _, _ in QUANTITIES}
     cpu = np.full((nv, ni, nr), np.nan)
     fe_vars = {k: np.full((nv, ni), np.nan) for k in FE_VARS}
-    series = np.full((nv, ni, nr, 0, count), np.nan)
+    series, t_series = None, None
     dem_results, hashes = [], []
     _warm_up(sc, mat, cal, table)
     for iv, case in enumerate(cases):
@@ -390,15 +431,8 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 for name, val in measures(tt, F, probe, fc, frac,
                                           momentum_of(sc, table, v)).items():
                     q[name][iv, ii, ir] = val
-                # the low-passed particle forces on a common time grid (the routes'
-                # records share the interval; the shorter record sets the length)
-                pf = sensor_particle_force(F[:, :-1], F[:, 1:])
-                lp = lowpass(tt, pf, fc)
-                if series.shape[3] == 0:
-                    series = np.full((nv, ni, nr, tt.size, count), np.nan)
-                    t_series = tt
-                n = min(tt.size, series.shape[3])
-                series[iv, ii, ir, :n] = lp[:n]
+                series, t_series = _keep_record(series, t_series, (nv, ni, nr),
+                                                (iv, ii, ir), tt, F, fc)
     return _dataset(cfg, cases, q, cpu, fe_vars, series, t_series, dem_results, hashes,
                     inputs)
 
@@ -471,23 +505,11 @@ def _dataset(cfg, cases, q, cpu, fe_vars, series, t_series, dem_results, hashes,
                         {"units": "N", "long_name": f"particle force low-passed at {fc:g} Hz"})
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(study_attrs(dem_results, hashes, "fe_dynamics chain"))
-    fe_err = float(np.nanmax(fe_vars["energy_error"]))
     ds.attrs.update({
-        "set": str(cfg.get("set", "")), "count": int(cfg["count"]),
+        **_scene_attrs(cfg, sc, inputs, ds.attrs["energy_error"], fe_vars["energy_error"]),
         # every case of the set, in order, whichever share of them this job ran
         "cases_velocity": [float(c["velocity"]) for c in cfg["cases"]],
-        "probe": int(cfg["probe"]), "duration": float(cfg["duration"]),
-        "r_over_t": float(sc["r_over_t"]), "mass_ratio": float(sc["mass_ratio"]),
-        "lowpass": fc, "arrival_fraction": float(sc["arrival_fraction"]),
-        "h_contact": float(sc["mesh"]["h_contact"]), "grading": float(sc["mesh"]["grading"]),
-        "calibration": str(inputs[0]),
-        "sphere": ch4_hc.impactor_label(_chain_block(sc, "sphere")["impactor"]),
-        "dem_energy_error": float(ds.attrs["energy_error"]),
-        "fe_energy_error_max": fe_err,
-        # the FE runs are refused above Options.energy_tolerance (hc_chain's default);
-        # energy_error stays the DEM runs' (the report's numerics page bounds it by the
-        # kernel's 1e-6)
-        "fe_energy_tolerance": 1e-4,
+        "r_over_t": float(sc["r_over_t"]),
         "model": "FE: plane-strain six-node triangles, total Lagrangian, explicit central "
                  "differences, smoothed-penalty contact (granular.fe_dynamics); DEM: point "
                  "masses on the static plane-strain calibration (ch4_hc)",
@@ -615,9 +637,8 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         against the FE, the CPU time, the FE's numbers of :data:`FE_VARS` and the
         low-passed particle forces ``force_lp`` [N] (r_over_t, route, time, particle).
     """
-    cal, table, sc, count, probe, duration, fc, frac = _setup(
-        cfg, materials, inputs, "the tube calibration dataset "
-                                "(results/contact_laws/tubes_al6061.nc)")
+    cal, table, sc, count, probe, duration, fc, frac = _setup(cfg, materials, inputs,
+                                                              _CALIBRATION)
     th = cfg["thickness"]
     rts = [float(x) for x in th["r_over_t"]]
     v, n_through = float(th["velocity"]), int(th["n_through"])
@@ -647,14 +668,9 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
             for name, val in measures(tt, F, probe, fc, frac,
                                       momentum_of(sc_t, table, v)).items():
                 q[name][it, ir] = val
-            # the low-passed particle forces on the routes' common record times (the
-            # renderer reads its other readings of the peaks from them)
-            lp = lowpass(tt, sensor_particle_force(F[:, :-1], F[:, 1:]), fc)
-            if series is None:
-                series = np.full((nt, nr, tt.size, count), np.nan)
-                t_series = tt
-            n = min(tt.size, series.shape[2])
-            series[it, ir, :n] = lp[:n]
+            # (the renderer reads its other readings of the peaks from the records)
+            series, t_series = _keep_record(series, t_series, (nt, nr), (it, ir), tt, F,
+                                            fc)
     coords = {
         "r_over_t": ("r_over_t", rts, {"units": "1", "long_name": "tube radius over wall "
                                                                   "thickness"}),
@@ -669,16 +685,8 @@ def thickness(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(study_attrs(dem_results, hashes, "fe_dynamics thickness"))
     ds.attrs.update({
-        "set": str(cfg.get("set", "")), "count": count, "probe": probe,
-        "duration": duration, "velocity": v, "n_through": n_through,
-        "mass_ratio": float(sc["mass_ratio"]), "lowpass": fc, "arrival_fraction": frac,
-        "h_contact": float(sc["mesh"]["h_contact"]), "grading": float(sc["mesh"]["grading"]),
-        "calibration": str(inputs[0]),
-        "sphere": ch4_hc.impactor_label(block["impactor"]),
-        "dem_energy_error": float(ds.attrs["energy_error"]),
-        "fe_energy_error_max": float(np.nanmax(fe_vars["energy_error"])),
-        # refused above it (hc_chain's default), as in the chain study
-        "fe_energy_tolerance": 1e-4,
+        **_scene_attrs(cfg, sc, inputs, ds.attrs["energy_error"], fe_vars["energy_error"]),
+        "velocity": v, "n_through": n_through,
         "model": "FE: plane-strain six-node triangles, total Lagrangian, explicit central "
                  "differences, smoothed-penalty contact (granular.fe_dynamics), struck by "
                  "the PTFE sphere on the 3D sphere-cylinder law spread over the tube's "
