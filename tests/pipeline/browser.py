@@ -38,14 +38,24 @@ def chromium(install: bool = True) -> str | None:
     return None
 
 
-def run(binary: str, url: str, *args: str, timeout: float = 600) -> str:
+def run(binary: str, url: str, *args: str, timeout: float = 300, attempts: int = 2) -> str:
     """Run Chromium on ``url`` with :data:`FLAGS`, a fresh profile and ``args``; stdout.
 
     The timeout only guards against a hung browser: a page takes seconds, but beside the
-    other test worker's pipeline runs one took over 120 s to start."""
-    with tempfile.TemporaryDirectory(prefix="granular-chromium-") as profile:
-        r = subprocess.run([binary, *FLAGS, f"--user-data-dir={profile}", *args, url],
-                           capture_output=True, text=True, timeout=timeout)
+    other test worker's pipeline runs one took over 120 s to start. A browser that hangs
+    is started again with a fresh profile, up to ``attempts`` times: headless Chromium
+    with ``--virtual-time-budget`` hung once on a page it had rendered in every run
+    before (a screenshot of the summary view, killed after 600 s), which is the
+    browser's, not the report's."""
+    for attempt in range(attempts):
+        with tempfile.TemporaryDirectory(prefix="granular-chromium-") as profile:
+            try:
+                r = subprocess.run([binary, *FLAGS, f"--user-data-dir={profile}", *args, url],
+                                   capture_output=True, text=True, timeout=timeout)
+                break
+            except subprocess.TimeoutExpired:
+                if attempt + 1 == attempts:
+                    raise
     if r.returncode != 0:
         raise RuntimeError(f"chromium failed ({r.returncode}): {r.stderr[-2000:]}")
     return r.stdout
