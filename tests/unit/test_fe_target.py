@@ -340,3 +340,14 @@ def test_thickness_study_reruns_the_chain_study_bitwise(chain_ds, cal_path, tmp_
     assert out["ch4.t7.rt16@fe"]["value"] == rows[0]["fe"]
     assert out["ch4.t7.rt20@fe"]["value"] == rows[1]["fe"]
     assert ("ch4.t7.rt16@fe_incident" in out) == bool(np.isfinite(rows[0]["fe_incident"]))
+
+
+def test_fe_hash_leaves_out_the_timings():
+    """An FE run's scene hash covers its mesh, step and checks but not its timings: the
+    same run timed twice hashes alike, another step does not."""
+    info = {"elements": 100, "dt": 1e-9, "energy_error": 1e-8, "ns_per_element_step": 90.0}
+    a = FD.fe_hash(info, case={"velocity": 1.0})
+    assert FD.fe_hash({**info, "ns_per_element_step": 95.0, "wall_time_s": 3.0},
+                      case={"velocity": 1.0}) == a
+    assert FD.fe_hash({**info, "dt": 2e-9}, case={"velocity": 1.0}) != a
+    assert FD.fe_hash(info, case={"velocity": 0.5}) != a

@@ -46,7 +46,6 @@ speeds and reports mu(16).
 from __future__ import annotations
 
 import hashlib
-import json
 import time
 from dataclasses import replace
 
@@ -56,6 +55,7 @@ import xarray as xr
 from granular.base.errors import SceneError
 from granular.base.materials import Material, load_materials
 from granular.fe_dynamics.ch4 import hc_chain, lowpass, sphere_striker
+from granular.fe_dynamics.provenance import fe_hash
 from granular.io.dataset import study_attrs
 from granular.measures.instrument import sensor_particle_force
 from granular.mechanics.calibrated import geometry_of
@@ -64,7 +64,7 @@ from granular.scene import build_scene
 from granular.studies import ch4_hc
 from granular.studies.common import TIMING, integer, join_chunks
 
-__all__ = ["check_config", "chain", "fe_run", "measures", "merge_chain", "momentum_of",
+__all__ = ["check_config", "chain", "fe_hash", "fe_run", "measures", "merge_chain", "momentum_of",
            "switches", "thickness", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
 
 IMPACTORS = ("tube", "sphere")
@@ -272,8 +272,7 @@ def _route_run(route: str, sc: dict, cal: xr.Dataset, block: dict,
                                           "ns_per_element_step", "transit_time_min")}
         fe["stability_safety"] = float(info["safety"])
         fe["patch"] = float(info["striker_patch"]) if impactor == "sphere" else np.nan
-        hashes.append(hashlib.sha256(json.dumps({"fe": info, **key}, sort_keys=True,
-                                                default=str).encode()).hexdigest())
+        hashes.append(fe_hash(info, **key))
         return res.t, res.contact_force, time.process_time() - t0, fe
     raw, _m = ch4_hc.chain_scene(cal, block, table[sc["material"]], float(sc["r_over_t"]),
                                  count, v, float(sc["mass_ratio"]), route, duration,
@@ -565,9 +564,7 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 q[k][iv, iw] = val
             eerr[iv, iw] = float(res.info["energy_error"])
             dt[iv, iw] = float(res.info["dt"])
-            hashes.append(hashlib.sha256(json.dumps(
-                {"fe": res.info, "case": case, "switch": name}, sort_keys=True,
-                default=str).encode()).hexdigest())
+            hashes.append(fe_hash(res.info, case=case, switch=name))
     vel = [float(c["velocity"]) for c in cfg["cases"]]
     coords = {
         "velocity": ("velocity", vel, {"units": "m s-1", "long_name": "impact velocity"}),
