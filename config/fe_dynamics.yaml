@@ -53,3 +53,35 @@ fe_dynamics:
       # 1 m/s, the PTFE sphere; R/t = 20 is the chain study's (one job, about 12 min of
       # CPU; benchmarks/fe_dynamics_full.md has the readings of its peaks)
       thickness: {r_over_t: [2, 4, 16], velocity: 1.0, n_through: 2}
+      # Table 3's numerical speeds in FE (study `spheres`): config/ch3.yaml's sensor
+      # cases that name V_fe (steel at 0.3 m/s, nylon at 1.654 m/s), axisymmetric, every
+      # sphere meshed; contact segments of a / per_radius, a the Hertz contact radius of
+      # the striker's impact (0.20 mm steel, 0.49 mm nylon): four meshes, each halving
+      # the contact elements, show the speed's convergence. One job, about an hour of
+      # CPU (steel a/8: 15 000 elements, 1.4 million steps).
+      spheres:
+        count: 14           # the wall's reflection reaches sphere 10 after its peak
+        transits: 14        # run time in units of 2R / V_theory
+        record_interval: 2.0e-7
+        lowpass: 5.0e+4     # Hz: the second reading, on low-passed sensor forces
+        meshes:
+          - {per_radius: 1, grading: 0.4}
+          - {per_radius: 2, grading: 0.35}
+          - {per_radius: 4, grading: 0.3}
+          - {per_radius: 8, grading: 0.25}
+      # Table 10 in FE (study `table10`): config/ch5.yaml's experimental configurations
+      # named here, plane strain, every cylinder meshed, the steel sphere on the 3D
+      # Hertz law. Solid ones only (the hollow ones take the table's mass ratio by
+      # their density); configuration 2 (steel and nylon, moduli 56 : 1) is beyond the
+      # FE's one-penalty contact. Three contact meshes, each halving the elements: the
+      # steel-steel contact half-width at 550 N is about 40 um, so the ratio moves
+      # with the mesh until the contacts are resolved (200-50 um: 1.26 / 1.15 / 1.04).
+      # One job, about 50 min of CPU.
+      table10:
+        configurations: ["1"]
+        duration: 3.5e-4    # s: contact 13's first hump has closed (DEM: at 0.28 ms)
+        lowpass: 1.0e+5     # Hz: the second reading, on low-passed contact forces
+        meshes:
+          - {h_contact: 1.0e-4, grading: 0.4}
+          - {h_contact: 5.0e-5, grading: 0.3}
+          - {h_contact: 2.5e-5, grading: 0.25}

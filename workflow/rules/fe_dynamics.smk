@@ -6,8 +6,12 @@
 # `fe_dynamics.set` picks the chain and cases (config/fe_dynamics.yaml): the reduced set
 # by default, `--config 'fe_dynamics={set: full}'` the text's 20 tubes at four speeds.
 from granular.studies import fe_dynamics as _fe
+from granular.studies import fe_ch5 as _fe_ch5
+from granular.studies import fe_spheres as _fe_spheres
 
 check_target("fe_dynamics", _fe)
+check_target("fe_dynamics", _fe_spheres)
+check_target("fe_dynamics", _fe_ch5)
 
 _FE = config["fe_dynamics"]
 # the studies see the chosen set only (editing the other set reruns nothing), and each
@@ -16,8 +20,12 @@ _FE = config["fe_dynamics"]
 _FE_CFG = {"set": _FE["set"], "chain": _FE["chain"], **_FE["sets"][_FE["set"]]}
 
 
+# the blocks of the studies beside the chain: no other study reads them
+_OWN = ("spheres", "table10")
+
+
 def _cfg_without(*keys):
-    return {k: v for k, v in _FE_CFG.items() if k not in keys}
+    return {k: v for k, v in _FE_CFG.items() if k not in keys + _OWN}
 
 
 # a set with `chunks` n runs its chain study as n jobs, each a share of the cases (one
@@ -41,7 +49,38 @@ _SWITCHES = bool(_FE_CFG["switches"])
 # Table 7 in FE (study `thickness`: mu(16) at other wall thicknesses, the PTFE sphere)
 # where the set names its R/t: the full set; its table takes R/t = 20 from the chain
 _THICK = bool(_FE_CFG.get("thickness"))
-_VALUES = ["chain", "thickness"] if _THICK else ["chain"]
+_TABLE7 = ["chain", "thickness"] if _THICK else ["chain"]
+
+# Table 3's numerical speeds in FE (study `spheres`, an axisymmetric chain of spheres)
+# where the set names its block: the full set. Its cases are Chapter 3's sensor cases
+# that the text ran in FE (config/ch3.yaml, those naming V_fe), so the set-up has one
+# place; editing them reruns this study.
+_SPHERES = bool(_FE_CFG.get("spheres"))
+if _SPHERES:
+    _CH3 = config["ch3"]["sensor"]
+    _SPHERES_CFG = {
+        "set": _FE["set"], "spheres": _FE_CFG["spheres"],
+        "sensor": {k: _CH3[k] for k in ("sensors", "hump_fraction", "base")},
+        "cases": [{k: c[k] for k in ("id", "material", "diameter", "velocity")}
+                  for c in _CH3["cases"] if "V_fe" in (c.get("paper") or {})]}
+    # the paper ids each of those cases names (the renderers' only, as paper values are)
+    _T3_REFS = {c["id"]: c["paper"] for c in _CH3["cases"]
+                if "V_fe" in (c.get("paper") or {})}
+
+# Table 10's simulated ratio in FE (study `table10`, plane-strain cylinders) where the
+# set names its block: the full set. Its chains are config/ch5.yaml's experiments.
+_TABLE10 = bool(_FE_CFG.get("table10"))
+if _TABLE10:
+    _CH5 = config["ch5"]
+    _TABLE10_CFG = {
+        "set": _FE["set"], "table10": _FE_CFG["table10"],
+        "chain": {k: _CH5["chain"][k]
+                  for k in ("a", "length", "hump_threshold", "record_interval")},
+        "striker": _CH5["experiments"]["striker"],
+        "configurations": {str(n): _CH5["experiments"]["configurations"][str(n)]
+                           for n in _FE_CFG["table10"]["configurations"]}}
+_VALUES = (_TABLE7 + (["spheres"] if _SPHERES else [])
+           + (["table10"] if _TABLE10 else []))
 # the renderer's first-hump reading beside the others: ch4_hc's threshold
 _HUMP = [float(config["ch4_hc"]["chain"]["hump_threshold"])]
 
@@ -52,25 +91,50 @@ target(
     # point-mass routes use the kernel), before the many short chain studies
     priority=10,
     studies={"chain": _CHAIN,
-             **({"switches": Study(_cfg_without("chunks", "thickness"), inputs=["chain"])}
+             **({"switches": Study(_cfg_without("chunks", "thickness"),
+                                   inputs=["chain"])}
                 if _SWITCHES else {}),
              **({"thickness": Study(_cfg_without("chunks", "cases", "switches"),
                                     inputs=["contact_laws/tubes_al6061"])}
-                if _THICK else {})},
+                if _THICK else {}),
+             **({"spheres": Study(_SPHERES_CFG, func="granular.studies.fe_spheres:spheres")}
+                if _SPHERES else {}),
+             # its configurations name their materials per part (as in ch5.smk)
+             **({"table10": Study(_TABLE10_CFG, func="granular.studies.fe_ch5:table10",
+                                  materials={**materials_of(_TABLE10_CFG), **materials_of(
+                                      [{"material": c[k]}
+                                       for c in _TABLE10_CFG["configurations"].values()
+                                       for k in ("launching", "tuning")])})}
+                if _TABLE10 else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                    subcategory="FE against DEM"),
              # the text's mu(16) where the set is its chain (the full set: 20 tubes)
              **({"mu16": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                 paper=True, subcategory="FE against DEM")} if _MU16 else {}),
              # Table 7's records, tube 16's run maximum and incident peak marked
-             **({"thickness": Figure(_VALUES, {"scene": "fe_dynamics", "kind": "numerics"},
+             **({"thickness": Figure(_TABLE7, {"scene": "fe_dynamics", "kind": "numerics"},
                                      paper=True, args=_HUMP, subcategory="FE against DEM")}
-                if _THICK else {})},
+                if _THICK else {}),
+             # Table 3's sensor records and the speed against the contact mesh
+             **({"spheres": Figure(["spheres"], {"scene": "fe_dynamics", "kind": "numerics"},
+                                   paper=True, args=[_T3_REFS], subcategory="FE against DEM")}
+                if _SPHERES else {}),
+             # Table 10's film-sensor records and the ratio against the contact mesh
+             **({"table10": Figure(["table10"], {"scene": "fe_dynamics", "kind": "numerics"},
+                                   paper=True, subcategory="FE against DEM")}
+                if _TABLE10 else {})},
     tables={"model_error": Table(["chain"], func="model_error_table"),
             **({"switches": Table(["switches"], func="switches_table")} if _SWITCHES
                else {}),
-            **({"thickness": Table(_VALUES, func="thickness_table", paper=True, args=_HUMP)}
-               if _THICK else {})},
-    values=Values(_VALUES) if _MU16 else None,
-    paper=paper_values_of("ch4_hc") if _MU16 else None,
+            **({"thickness": Table(_TABLE7, func="thickness_table", paper=True, args=_HUMP)}
+               if _THICK else {}),
+            **({"spheres": Table(["spheres"], func="spheres_table", paper=True,
+                                 args=[_T3_REFS])}
+               if _SPHERES else {}),
+            **({"table10": Table(["table10"], func="table10_table", paper=True)}
+               if _TABLE10 else {})},
+    values=(Values(_VALUES, kwargs={"t3": _T3_REFS} if _SPHERES else {})
+            if _MU16 or _SPHERES or _TABLE10 else None),
+    paper=(paper_values_of("ch4_hc", "ch3", "ch5") if _MU16 or _SPHERES or _TABLE10
+           else None),
 )

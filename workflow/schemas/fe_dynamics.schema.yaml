@@ -35,6 +35,50 @@ definitions:
           n_through: {type: integer, minimum: 1, maximum: 6}
         required: [r_over_t, velocity, n_through]
         additionalProperties: false
+      # Table 3's numerical speeds in FE (study `spheres`, module fe_spheres): the
+      # ch3 sensor cases that name V_fe, on a chain of `count` spheres
+      spheres:
+        type: object
+        properties:
+          count: {type: integer, minimum: 2, maximum: 60}
+          transits: {type: number, exclusiveMinimum: 0, maximum: 100}
+          record_interval: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}
+          lowpass: {type: number, exclusiveMinimum: 0}
+          meshes:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              properties:
+                per_radius: {type: number, minimum: 1, maximum: 64}
+                grading: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              required: [per_radius, grading]
+              additionalProperties: false
+        required: [count, transits, record_interval, lowpass, meshes]
+        additionalProperties: false
+      # Table 10 in FE (study `table10`, module fe_ch5): ch5's solid configurations
+      table10:
+        type: object
+        properties:
+          configurations:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string}
+          duration: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          lowpass: {type: number, exclusiveMinimum: 0}
+          meshes:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              properties:
+                h_contact: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+                grading: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              required: [h_contact, grading]
+              additionalProperties: false
+        required: [configurations, duration, lowpass, meshes]
+        additionalProperties: false
       switches:
         type: array
         uniqueItems: true

@@ -1,9 +1,13 @@
 """Figures, tables and paper values of the FE-vs-DEM studies (issue 22; the datasets of
-:mod:`granular.studies.fe_dynamics`: ``chain``, ``switches``, ``thickness``).
+:mod:`granular.studies.fe_dynamics`: ``chain``, ``switches``, ``thickness``, and of
+:mod:`granular.studies.fe_spheres`: ``spheres``; of :mod:`granular.studies.fe_ch5`:
+``table10``).
 
 The model error of each point-mass route, ``(DEM - FE) / FE``, on Chapter 4.1's tube
 chain against each route's CPU time; the full set's mu(16) against velocity and Table 7
-against R/t. A renderer never simulates: every number is read from the datasets (Table
+against R/t; Table 3's numerical wave speeds from an axisymmetric FE of every sphere;
+Table 10's simulated compression ratio from a plane-strain FE of every cylinder.
+A renderer never simulates: every number is read from the datasets (Table
 7's readings of the peaks from their stored low-passed forces).
 """
 
@@ -17,8 +21,9 @@ import xarray as xr
 
 from granular.figures.plotting import plt, save, write_table
 
-__all__ = ["model_error", "model_error_table", "mu16", "switches_table", "thickness",
-           "thickness_table", "values"]
+__all__ = ["model_error", "model_error_table", "mu16", "spheres", "spheres_table",
+           "switches_table", "table10", "table10_table", "thickness", "thickness_table",
+           "values"]
 
 #: the panels of the figure: (variable, label)
 PANELS = (("f1_lp", r"peak $F_1$ (low-passed)"), ("fn_lp", r"peak $F_N$ (low-passed)"),
@@ -373,19 +378,293 @@ def thickness_table(hump: float, ds: xr.Dataset, thick: xr.Dataset, stem: str | 
     return write_table(pd.DataFrame(out), stem, note, floatfmt=".4g")
 
 
-def values(ds: xr.Dataset, thick: xr.Dataset | None = None) -> dict:
+#: the text's Table 3 columns beside the FE: (role of config/ch3.yaml's case ``paper``,
+#: label)
+_T3 = (("V_theory", "text theory"), ("V_fe", "text FE (ABAQUS)"),
+       ("V_exp", "text experiment"))
+
+#: the largest change of an FE number between the two finest meshes of its sweep for
+#: which it is a paper row (``@fe``); beyond it the study's table shows the sweep and
+#: the paper table has no row
+MESH_TOLERANCE = 0.03
+
+
+def _t3_id(refs: dict, case: str, role: str) -> str | None:
+    """The paper id that the ch3 sensor case ``case`` names for ``role`` (its config's
+    ``paper`` map, ``refs``: ``{case: {role: id or [ids]}}``), the first of several."""
+    x = (refs.get(case) or {}).get(role)
+    return x[0] if isinstance(x, list) else x
+
+
+def spheres(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | None = None
+            ) -> list[Path]:
+    """Table 3's numerical speed in FE: per case, (top) the sensor-particle forces of
+    the two sensor spheres, FE on the finest mesh against the Hertz DEM, and (bottom)
+    the FE speed against the contact mesh (contact radius over element size) beside the
+    DEM, the theory and the text's FE and experiment.
+
+    Parameters
+    ----------
+    refs : dict
+        ``{case: {role: paper id}}``: each case's ``paper`` map of config/ch3.yaml.
+    ds : xarray.Dataset
+        The ``spheres`` study (dims case, mesh, route, sample, sensor).
+    stem : str or Path
+        Output path without suffix.
+    paper : dict, optional
+        ``{id: {value, pm}}`` of the dissertation (Table 3).
+    """
+    cases = ds.case.values.astype(str)
+    fig, axes = plt.subplots(2, len(cases), figsize=(4.8 * max(len(cases), 1.5), 8.0),
+                             squeeze=False)
+    for k, case in enumerate(cases):
+        c = ds.sel(case=case)
+        ax = axes[0, k]
+        t = 1e6 * c.time.values
+        for j, s in enumerate(ds.sensor.values):
+            col = f"C{j}"
+            ax.plot(t, c.force.sel(route="fe", sensor=s), color=col, lw=1.4,
+                    label=f"FE, sphere {int(s)}")
+            ax.plot(t, c.force.sel(route="dem", sensor=s), color=col, lw=1.0, ls="--",
+                    label=f"DEM, sphere {int(s)}")
+        ax.set_xlabel(r"time since impact [$\mu$s]")
+        ax.set_ylabel("sensor-particle force [N]")
+        ax.set_title(f"{c.material.item()}, 2R = {1e3 * float(c.diameter):g} mm, "
+                     f"{float(c.velocity):g} m/s", fontsize=9)
+        ax.legend(fontsize=7, loc="best")
+        ax = axes[1, k]
+        per = ds.mesh.values
+        ax.plot(per, c.V_fe, "ko-", label="FE (raw)")
+        ax.plot(per, c.V_fe_lp, "k^", mfc="none", ls="none",
+                label=f"FE (low-passed {ds.attrs['lowpass'] / 1e3:g} kHz)")
+        ax.axhline(float(c.V_dem), color="C2", ls="--", label="Hertz DEM, same chain")
+        ax.axhline(float(c.V_theory), color="C4", ls=":", label="theory (Eq. 37, 42)")
+        for (role, label), col in zip(_T3[1:], ("C3", "C1"), strict=True):
+            e = (paper or {}).get(_t3_id(refs, case, role))
+            if e and e.get("value") is not None:
+                ax.axhline(float(e["value"]), color=col, lw=1.0, label=label)
+                if e.get("pm"):
+                    ax.axhspan(e["value"] - e["pm"], e["value"] + e["pm"], color=col,
+                               alpha=0.12, lw=0)
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(per, [f"{x:g}" for x in per])
+        ax.set_xlim(per[0] / 1.5, per[-1] * 1.5)
+        ax.set_xlabel("contact radius / contact element size, a / h")
+        i, j = (int(x) for x in ds.sensor.values)
+        ax.set_ylabel(f"wave speed {j - i} 2R / (t$_{{{j}}}$ - t$_{{{i}}}$) [m/s]")
+        # below the axes: the reference lines span the whole width
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+    fig.suptitle(f"Table 3's numerical speed: axisymmetric FE of every sphere\n"
+                 f"(granular.fe_dynamics) against the Hertz DEM, {int(ds.attrs['count'])} "
+                 f"spheres on a rigid wall", fontsize=10)
+    fig.tight_layout()
+    return save(fig, stem)
+
+
+def spheres_table(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | None = None
+                  ) -> pd.DataFrame:
+    """Table 3's speeds: the text's theory, FE and experiment beside the pipeline's
+    theory, Hertz DEM and FE at each mesh, the FE's mesh change and cost, and the DEM's
+    model error against the FE. Parameters as :func:`spheres`; returns the table (also
+    written as ``stem.csv`` and ``stem.md``)."""
+    out = []
+    for case in ds.case.values.astype(str):
+        c = ds.sel(case=case)
+        row = {"case": case}
+        for role, label in _T3:
+            e = (paper or {}).get(_t3_id(refs, case, role)) or {}
+            row[f"{label} (m/s)"] = np.nan if e.get("value") is None else float(e["value"])
+        row["theory (m/s)"] = float(c.V_theory)
+        row["DEM (m/s)"] = float(c.V_dem)
+        for per in ds.mesh.values:
+            m = c.sel(mesh=per)
+            row[f"FE a/h={per:g} (m/s)"] = float(m.V_fe)
+        row["FE low-passed, finest (m/s)"] = float(c.V_fe_lp.isel(mesh=-1))
+        row["FE mesh change"] = float(c.mesh_change)
+        row["FE vs text FE"] = float(c.V_fe.isel(mesh=-1)) / row["text FE (ABAQUS) (m/s)"] - 1
+        row["DEM vs FE"] = float(c.err_dem)
+        row["FE contact element (um)"] = 1e6 * float(c.fe_h_contact.isel(mesh=-1))
+        row["FE elements"] = int(c.fe_elements.isel(mesh=-1))
+        row["FE CPU (s)"] = float(c.cpu_time_fe.isel(mesh=-1))
+        row["DEM CPU (s)"] = float(c.cpu_time_dem)
+        row["FE energy error"] = float(c.fe_energy_error.isel(mesh=-1))
+        out.append(row)
+    a = ds.attrs
+    i, j = (int(x) for x in ds.sensor.values)
+    note = (f"Speeds {j - i} 2R / (t_{j} - t_{i}) from the first-hump maxima (above "
+            f"{a['hump_fraction']:g} of each record's maximum) of the sensor-particle "
+            f"forces of spheres {i} and {j}, Chapter 3's reading; {int(a['count'])} spheres "
+            f"on a rigid wall struck by an identical sphere. FE: axisymmetric six-node "
+            f"triangles of every sphere (granular.fe_dynamics), contact segments of a / h "
+            f"with a the Hertz contact radius of the striker's impact; FE mesh change: "
+            f"between the two finest meshes, relative to the finest. DEM: Hertz point "
+            f"masses on the same chain. vs text FE: the finest FE mesh against the text's "
+            f"3D ABAQUS value. CPU times are this machine's.")
+    return write_table(pd.DataFrame(out), stem, note, floatfmt=".5g")
+
+
+_DEM_LABELS = {"dem": "DEM (ch5: Palmgren, guide friction)",
+               "dem_frictionless": "DEM without friction"}
+
+
+def table10(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Path]:
+    """Table 10's ratio in FE: per configuration, (top) the film sensors' contact
+    forces, FE on the finest mesh against the DEM, and (bottom) alpha_c against the FE's
+    contact element size beside the DEM and the text's simulation and experiment.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The ``table10`` study (dims configuration, mesh, dem_route, route, sample,
+        sensor).
+    stem : str or Path
+        Output path without suffix.
+    paper : dict, optional
+        ``{id: {value, pm}}`` of the dissertation (Table 10).
+    """
+    confs = ds.configuration.values.astype(str)
+    fig, axes = plt.subplots(2, len(confs), figsize=(4.8 * max(len(confs), 1.5), 8.0),
+                             squeeze=False)
+    for k, name in enumerate(confs):
+        c = ds.sel(configuration=name)
+        ax = axes[0, k]
+        t = 1e6 * c.time.values
+        for j, s in enumerate(ds.sensor.values):
+            col = f"C{j}"
+            ax.plot(t, c.force.sel(route="fe", sensor=s), color=col, lw=1.4,
+                    label=f"FE, contact {int(s)}")
+            ax.plot(t, c.force.sel(route="dem", sensor=s), color=col, lw=1.0, ls="--",
+                    label=f"DEM, contact {int(s)}")
+        ax.set_xlabel(r"time since impact [$\mu$s]")
+        ax.set_ylabel("contact force [N]")
+        ax.set_title(f"configuration {name}: {ds.attrs['striker']}", fontsize=9)
+        ax.legend(fontsize=7, loc="best")
+        ax = axes[1, k]
+        h = 1e6 * ds.mesh.values
+        ax.plot(h, c.alpha_fe, "ko-", label="FE (plane strain)")
+        for route, ls in zip(ds.dem_route.values.astype(str), ("--", ":"), strict=True):
+            ax.axhline(float(c.alpha_dem.sel(dem_route=route)), color="C2", ls=ls,
+                       label=_DEM_LABELS.get(route, route))
+        for role, label, col in (("sim", "text FE (ABAQUS)", "C3"),
+                                 ("exp", "text experiment", "C1")):
+            e = (paper or {}).get(f"ch5.t10.{role}.{name}")
+            if e and e.get("value") is not None:
+                ax.axhline(float(e["value"]), color=col, lw=1.0, label=label)
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(h, [f"{x:g}" for x in h])
+        ax.set_xlim(h[-1] / 1.5, h[0] * 1.5)
+        ax.invert_xaxis()
+        ax.set_xlabel(r"FE contact element size [$\mu$m] (finer to the right)")
+        i, j = (int(x) for x in ds.sensor.values)
+        ax.set_ylabel(rf"$\alpha_c = F_{{{j}}} / F_{{{i}}}$ (first humps)")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+    fig.suptitle("Table 10's compression ratio: plane-strain FE of every cylinder\n"
+                 "(granular.fe_dynamics) against Chapter 5's DEM", fontsize=10)
+    fig.tight_layout()
+    return save(fig, stem)
+
+
+def table10_table(ds: xr.Dataset, stem: str | Path, paper: dict | None = None
+                  ) -> pd.DataFrame:
+    """Table 10's ratio: the text's simulation and experiment beside the FE at each
+    mesh and the DEM routes, the FE's mesh change and cost, and the DEM's model error.
+    Parameters as :func:`table10`; returns the table (also ``stem.csv``, ``stem.md``)."""
+    out = []
+    for name in ds.configuration.values.astype(str):
+        c = ds.sel(configuration=name)
+        row = {"configuration": name}
+        for role, label in (("sim", "text FE (ABAQUS)"), ("exp", "text experiment")):
+            e = (paper or {}).get(f"ch5.t10.{role}.{name}") or {}
+            row[label] = np.nan if e.get("value") is None else float(e["value"])
+        for route in ds.dem_route.values.astype(str):
+            row[_DEM_LABELS.get(route, route)] = float(c.alpha_dem.sel(dem_route=route))
+        for h in ds.mesh.values:
+            row[f"FE h={1e6 * h:g} um"] = float(c.alpha_fe.sel(mesh=h))
+        fin = float(c.alpha_fe[-1])
+        row["FE mesh change"] = float(c.mesh_change)
+        row["FE vs text FE"] = fin / row["text FE (ABAQUS)"] - 1
+        row["DEM vs FE"] = float(c.err_dem.sel(dem_route="dem"))
+        row["FE F_1 (N)"] = float(c.f_first_fe[-1])
+        row["DEM F_1 (N)"] = float(c.f_first_dem.sel(dem_route="dem"))
+        row["FE F_13 (N)"] = float(c.f_last_fe[-1])
+        row["DEM F_13 (N)"] = float(c.f_last_dem.sel(dem_route="dem"))
+        row["FE elements"] = int(c.fe_elements[-1])
+        row["FE CPU (s)"] = float(c.cpu_time_fe[-1])
+        row["DEM CPU (s)"] = float(c.cpu_time_dem.sel(dem_route="dem"))
+        row["FE energy error"] = float(c.fe_energy_error[-1])
+        out.append(row)
+    a = ds.attrs
+    i, j = (int(x) for x in ds.sensor.values)
+    note = (f"alpha_c = F_{j} / F_{i}: the first-hump maxima (above {a['hump_threshold']:g} "
+            f"of each record's maximum) of the contact forces at the film sensors, "
+            f"Chapter 5's reading; struck by a {a['striker']}. FE: plane-strain six-node "
+            f"triangles of every cylinder (granular.fe_dynamics), the sphere on the 3D "
+            f"Hertz law spread over the first cylinder's length, frictionless; FE mesh "
+            f"change: between the two finest meshes, relative to the finest. DEM: "
+            f"Chapter 5's point masses on Palmgren's line contact, with the text's guide "
+            f"friction and without it. vs text FE: the finest FE mesh against the "
+            f"text's 3D ABAQUS value. CPU times are this machine's.")
+    return write_table(pd.DataFrame(out), stem, note, floatfmt=".4g")
+
+
+def _by_scene(datasets: tuple[xr.Dataset, ...], name: str) -> xr.Dataset | None:
+    """The dataset among ``datasets`` written by the study ``fe_dynamics <name>``."""
+    for d in datasets:
+        if d.attrs.get("scene_name") == f"fe_dynamics {name}":
+            return d
+    return None
+
+
+def values(*datasets: xr.Dataset, t3: dict | None = None) -> dict:
     """Routes ``@fe`` (the PTFE sphere, the text's impactor) and ``@fe_tube_impactor`` of
     the text's mu(16) ids (sec. 4.1.3.1, Table 7's R/t = 20 at 1 m/s): the low-passed
     F_16 / F_1 of the FE, where the dataset is the text's chain (the full set); none
     for a shorter chain, whose F_N / F_1 is another quantity. With the ``thickness``
     study (``thick``) of that chain at 1 m/s, Table 7's other R/t by the route ``@fe``
     (run maxima) and every R/t by ``@fe_incident`` (the incident peaks before the pulse
-    is at the wall, where they do not overlap its reflection)."""
+    is at the wall, where they do not overlap its reflection). With the ``spheres`` study,
+    Table 3's numerical speeds by the route ``@fe`` (the ids ``t3`` names: ``{case:
+    {role: id}}``, config/ch3.yaml), and with the ``table10`` study Table 10's simulated
+    ratios, each from the finest mesh where it is within :data:`MESH_TOLERANCE` of the
+    next coarser one. The datasets are told apart by their studies' names."""
     from granular.figures.ch4_hc import MU16_KEYS
 
-    if not _is_mu16(ds):
-        return {}
     out: dict = {}
+    sph = _by_scene(datasets, "spheres")
+    if sph is not None:
+        per = sph.mesh.values
+        for case in sph.case.values.astype(str):
+            c = sph.sel(case=case)
+            note = (f"axisymmetric FE of every sphere (granular.fe_dynamics), "
+                    f"{int(sph.attrs['count'])} spheres, contact elements of a/{per[-1]:g} "
+                    f"= {1e6 * float(c.fe_h_contact[-1]):.3g} um")
+            if per.size > 1:
+                note += f", {float(c.mesh_change):+.2%} from a/{per[-2]:g}"
+            pid = _t3_id(t3 or {}, case, "V_fe")
+            if pid is None or not abs(float(c.mesh_change)) <= MESH_TOLERANCE:
+                continue
+            out[f"{pid}@fe"] = {
+                "value": float(c.V_fe[-1]),
+                "note": f"{note}; the Hertz DEM on the same chain: {float(c.V_dem):.5g} m/s"}
+    t10 = _by_scene(datasets, "table10")
+    if t10 is not None:
+        for name in t10.configuration.values.astype(str):
+            c = t10.sel(configuration=name)
+            hs = 1e6 * t10.mesh.values
+            note = (f"plane-strain FE of every cylinder (granular.fe_dynamics), frictionless,"
+                    f" contact elements of {hs[-1]:g} um")
+            if hs.size > 1:
+                note += f", {float(c.mesh_change):+.2%} from {hs[-2]:g} um"
+            if not abs(float(c.mesh_change)) <= MESH_TOLERANCE:
+                continue
+            out[f"ch5.t10.sim.{name}@fe"] = {
+                "value": float(c.alpha_fe[-1]),
+                "note": (f"{note}; F_13/F_1 of the first humps; Chapter 5's DEM on the "
+                         f"same chain: {float(c.alpha_dem.sel(dem_route='dem')):.4g}")}
+    ds = _by_scene(datasets, "chain")
+    if ds is None or not _is_mu16(ds):
+        return out
+    thick = _by_scene(datasets, "thickness")
     fc = ds.attrs["lowpass"] / 1e3
     if thick is not None and (int(thick.attrs["count"]), int(thick.attrs["probe"]),
                               float(thick.attrs["velocity"])) == (20, 16, 1.0):

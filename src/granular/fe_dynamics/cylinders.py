@@ -1,0 +1,108 @@
+"""Chains of solid cylinders of several materials struck by a sphere, in plane-strain FE.
+
+Zhang sec. 5.1.3-5.1.4 (Table 10's experimental configurations): parts of solid
+cylinders of one diameter and length, each part its own material, in a row on a fixed
+rigid wall, struck on the first cylinder's side by a sphere. Every cylinder is a meshed
+half section (:func:`.meshes.half_section`) of the chain's plane-strain model; the
+sphere enters as an external :class:`.model.Striker` on the local 3D sphere-cylinder
+Hertz law (:func:`.ch4.sphere_striker`), spread over the cylinder's length.
+
+The penalty stiffness of the contacts is set from the softest material of the chain
+(:class:`.model.Options`), so a chain that mixes materials of very different moduli
+(steel and nylon, 56 : 1) makes its stiff contacts far too compliant; :func:`cylinder_chain`
+refuses a modulus ratio above ``max_modulus_ratio``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import replace
+
+import numpy as np
+
+from granular.base.errors import SceneError
+from granular.base.materials import Material
+
+from .ch4 import sphere_striker
+from .meshes import half_section
+from .model import Body, Chain, Options, Result, run
+
+__all__ = ["cylinder_chain", "contact_forces", "MAX_MODULUS_RATIO"]
+
+#: the largest ratio of the chain's plane-strain moduli E / (1 - nu^2) accepted: the
+#: penalty of the stiffest contacts is then at least 1/MAX_MODULUS_RATIO of its own
+MAX_MODULUS_RATIO = 4.0
+
+
+def cylinder_chain(materials: Sequence[Material], a: float, length: float,
+                   sphere: Material, sphere_diameter: float, velocity: float,
+                   duration: float, h_contact: float, grading: float,
+                   record_interval: float, hertz: str = "elliptical"
+                   ) -> tuple[Result, Chain]:
+    """Run solid cylinders (one material each, left to right) on a rigid wall, struck
+    by a sphere, plane-strain FE.
+
+    Parameters
+    ----------
+    materials : sequence of Material, length N (2 to 60)
+        The cylinders' materials from the struck end.
+    a, length : float
+        Diameter 2R and length of every cylinder [m].
+    sphere : Material
+        The striker's material (its mass is that of a sphere of ``sphere_diameter``).
+    sphere_diameter : float
+        [m], > 0.
+    velocity : float
+        The sphere's speed [m/s], in (0, 20].
+    duration : float
+        Simulated time [s], > 0.
+    h_contact : float
+        Contact-surface element size [m], in (0, R / 4].
+    grading : float
+        Growth of the element size away from the contacts.
+    record_interval : float
+        Record interval [s], > 0.
+    hertz : {"elliptical", "equivalent"}
+        Hertz form of the sphere on the first cylinder.
+
+    Returns
+    -------
+    (Result, Chain)
+        The run and the assembled chain; :func:`contact_forces` gives its contact
+        forces in the DEM's order.
+    """
+    mats = tuple(materials)
+    if not 2 <= len(mats) <= 60:
+        raise SceneError("materials", f"need 2 to 60 cylinders, got {len(mats)}")
+    R = 0.5 * float(a)
+    if not (0.0 < h_contact <= 0.25 * R):
+        raise SceneError("h_contact", f"must be in (0, R/4 = {0.25 * R:g}] m, got "
+                                      f"{h_contact!r}")
+    if not 0.0 < velocity <= 20.0:
+        raise SceneError("velocity", f"must be in (0, 20] m/s, got {velocity!r}")
+    ep = [m.E / (1.0 - m.nu**2) for m in mats]
+    if max(ep) / min(ep) > MAX_MODULUS_RATIO:
+        raise SceneError("materials", f"plane-strain moduli span {max(ep) / min(ep):.3g} "
+                                      f": 1, above {MAX_MODULUS_RATIO:g}: the penalty "
+                                      f"(set from the softest) would make the stiff "
+                                      f"contacts too compliant")
+    rs = 0.5 * float(sphere_diameter)
+    mass = sphere.rho * 4.0 / 3.0 * math.pi * rs**3
+    st = sphere_striker(sphere, float(sphere_diameter), mats[0], R, mass, float(velocity),
+                        hertz)
+    if st.patch < h_contact:  # the patch must cover one contact segment
+        st = replace(st, patch=float(h_contact))
+    mesh = half_section((R,), 0.0, h_contact=h_contact, grading=grading)
+    bodies = [Body(mesh, (m,), label=f"cylinder {i + 1}") for i, m in enumerate(mats)]
+    chain = Chain.build(bodies, Options(kinematics="plane_strain", length=float(length),
+                                        wall=True), striker=st)
+    res = run(chain, float(duration),
+              n_records=max(2, int(round(duration / record_interval))))
+    return res, chain
+
+
+def contact_forces(res: Result) -> np.ndarray:
+    """Contact forces [N], shape (n_rec, N + 1): sphere-1, 1-2, ..., N-wall (the walls
+    are the fixed right wall first, then the striker: :meth:`.model.Chain.build`)."""
+    return np.column_stack([res.wall_force[:, 1], res.interface_force, res.wall_force[:, 0]])
