@@ -10,8 +10,9 @@ points; the striker is the first body.
 The contact of two spheres is a Hertz contact of radius ``a`` (a few hundred micrometres
 in Table 3's cases), and the FE resolves it only with contact segments well below ``a``:
 :func:`contact_radius` gives the pair-impact radius that sizes the meshes
-(``h_contact = a / elements_per_radius``), and the chain's speed is reported at two
-meshes so that its convergence is in the result (benchmarks/fe_ch3_speed.md).
+(``h_contact = a / per_radius``); the pipeline's study (``studies.fe_spheres``) reports
+the chain's speed at every mesh of a sweep, so that its convergence is in the result
+(benchmarks/fe_dynamics_tables_3_10.md, and coarser meshes in benchmarks/fe_ch3_speed.md).
 """
 
 from __future__ import annotations

@@ -451,7 +451,7 @@ def spheres(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | None = N
         ax.set_xlim(per[0] / 1.5, per[-1] * 1.5)
         ax.set_xlabel("contact radius / contact element size, a / h")
         i, j = (int(x) for x in ds.sensor.values)
-        ax.set_ylabel(f"wave speed {j - i} 2R / (t$_{{{j}}}$ - t$_{{{i}}}$) [m/s]")
+        ax.set_ylabel(f"wave speed ({j} - {i}) 2R / (t$_{{{j}}}$ - t$_{{{i}}}$) [m/s]")
         # below the axes: the reference lines span the whole width
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
     fig.suptitle(f"Table 3's numerical speed: axisymmetric FE of every sphere\n"
@@ -491,7 +491,7 @@ def spheres_table(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | No
         out.append(row)
     a = ds.attrs
     i, j = (int(x) for x in ds.sensor.values)
-    note = (f"Speeds {j - i} 2R / (t_{j} - t_{i}) from the first-hump maxima (above "
+    note = (f"Speeds ({j} - {i}) 2R / (t_{j} - t_{i}) from the first-hump maxima (above "
             f"{a['hump_fraction']:g} of each record's maximum) of the sensor-particle "
             f"forces of spheres {i} and {j}, Chapter 3's reading; {int(a['count'])} spheres "
             f"on a rigid wall struck by an identical sphere. FE: axisymmetric six-node "
