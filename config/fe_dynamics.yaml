@@ -57,8 +57,8 @@ fe_dynamics:
       # cases that name V_fe (steel at 0.3 m/s, nylon at 1.654 m/s), axisymmetric, every
       # sphere meshed; contact segments of a / per_radius, a the Hertz contact radius of
       # the striker's impact (0.20 mm steel, 0.49 mm nylon): four meshes, each halving
-      # the contact elements, show the speed's convergence. One job, about an hour of
-      # CPU (steel a/8: 15 000 elements, 1.4 million steps).
+      # the contact elements, show the speed's convergence. One job, 4271 s of CPU
+      # measured (steel a/8 alone 2513 s: 15 360 elements, 1.45 million steps).
       spheres:
         count: 14           # the wall's reflection reaches sphere 10 after its peak
         transits: 14        # run time in units of 2R / V_theory
@@ -76,7 +76,7 @@ fe_dynamics:
       # FE's one-penalty contact. Three contact meshes, each halving the elements: the
       # steel-steel contact half-width at 550 N is about 40 um, so the ratio moves
       # with the mesh until the contacts are resolved (200-50 um: 1.26 / 1.15 / 1.04).
-      # One job, about 50 min of CPU.
+      # One job, 2213 s of CPU measured (25 um alone 1530 s).
       table10:
         configurations: ["1"]
         duration: 3.5e-4    # s: contact 13's first hump has closed (DEM: at 0.28 ms)
