@@ -21,6 +21,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from granular.base.checks import in_range
 from granular.base.errors import SceneError
 from granular.base.materials import Material
 
@@ -76,11 +77,8 @@ def cylinder_chain(materials: Sequence[Material], a: float, length: float,
     if not 2 <= len(mats) <= 60:
         raise SceneError("materials", f"need 2 to 60 cylinders, got {len(mats)}")
     R = 0.5 * float(a)
-    if not (0.0 < h_contact <= 0.25 * R):
-        raise SceneError("h_contact", f"must be in (0, R/4 = {0.25 * R:g}] m, got "
-                                      f"{h_contact!r}")
-    if not 0.0 < velocity <= 20.0:
-        raise SceneError("velocity", f"must be in (0, 20] m/s, got {velocity!r}")
+    in_range(h_contact, "h_contact", 0.0, 0.25 * R, "m, R/4 at most", lo_open=True)
+    in_range(velocity, "velocity", 0.0, 20.0, "m/s", lo_open=True)
     ep = [m.E / (1.0 - m.nu**2) for m in mats]
     if max(ep) / min(ep) > MAX_MODULUS_RATIO:
         raise SceneError("materials", f"plane-strain moduli span {max(ep) / min(ep):.3g} "

@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from granular.base.errors import SceneError
+from granular.base.checks import in_range, integer
 from granular.base.materials import Material
 
 from .analytic import hertz_impact
@@ -71,14 +71,10 @@ def sphere_chain(n: int, material: Material, diameter: float, velocity: float,
         The run (contact forces: ``interface_force`` striker-1, 1-2, ...;
         ``wall_force[:, 0]`` the last sphere on the wall) and the assembled chain.
     """
-    if not (isinstance(n, int) and 2 <= n <= 60):
-        raise SceneError("n", f"must be an integer in [2, 60], got {n!r}")
+    integer(n, "n", 2, 60)
     r = 0.5 * float(diameter)
-    if not (0.0 < h_contact <= 0.25 * r):
-        raise SceneError("h_contact", f"must be in (0, R/4 = {0.25 * r:g}] m, got "
-                                      f"{h_contact!r}")
-    if not 0.0 < velocity <= 20.0:
-        raise SceneError("velocity", f"must be in (0, 20] m/s, got {velocity!r}")
+    in_range(h_contact, "h_contact", 0.0, 0.25 * r, "m, R/4 at most", lo_open=True)
+    in_range(velocity, "velocity", 0.0, 20.0, "m/s", lo_open=True)
     mesh = half_section((r,), 0.0, h_contact=h_contact, grading=grading)
     bodies = ([Body(mesh, (material,), velocity=float(velocity), label="striker")]
               + [Body(mesh, (material,), label=f"sphere {i + 1}") for i in range(n)])

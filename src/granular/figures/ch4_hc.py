@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from granular.figures.plotting import panel_title, plt, save, write_table
+from granular.figures.plotting import panel_title, paper_value, plt, save, write_table
 from granular.measures.mitigation import lognormal
 
 __all__ = ["fig24b", "fig24cd", "fig63", "fig25b", "fig26", "fig27", "fig29", "fig30", "fig31",
@@ -45,12 +45,6 @@ FIRST_MAX_NOTE = ("each hump's first local maximum instead of its maximum above 
 ROUTE_NOTE = ("figures and this row: the sphere impactor of the text's FE model (sec. "
               "4.1.1.2) read as the experiment's PTFE ball with its density set by M/m, "
               "Hertz in series with the tube's ring compression")
-
-
-def _pv(paper: dict | None, key: str) -> float | None:
-    if not paper or key not in paper or paper[key].get("value") is None:
-        return None
-    return float(paper[key]["value"])
 
 
 def _map(ax, ds: xr.Dataset, case, var: str, label: str, lines: bool = True,
@@ -112,7 +106,7 @@ def fig25b(vel: xr.Dataset, stem: str | Path, paper: dict | None = None,
         p = vel.particle.values[:upto]
         ax.plot(p, d.L_s.values[:upto], "o-", ms=3, color=f"C{k}",
                 label=f"{v:g} m/s, V_s = {float(d.V_s):.1f} m/s")
-    lo, hi = _pv(paper, "ch4.width_start"), _pv(paper, "ch4.width_end")
+    lo, hi = paper_value(paper, "ch4.width_start"), paper_value(paper, "ch4.width_end")
     if lo is not None and hi is not None:
         ax.axhspan(lo, hi, color="0.9", zorder=0, label=f"text: {lo:g}R -> {hi:g}R")
     ax.set(xlabel="particle", ylabel="wave width L_s = T_s V_s (R)")
@@ -239,7 +233,7 @@ def fig31(ln: xr.Dataset, stem: str | Path, paper: dict | None = None) -> None:
                 label=f"peak at {pk:.2f} +- {pe:.2f} particles")
     else:  # mu* falls from the first particle on: Eq. 51 has no peak to fit
         a2.plot([], [], " ", label="mu* has no interior maximum: no Eq. 51 peak")
-    ref = _pv(paper, "ch4.t8.v0.1")
+    ref = paper_value(paper, "ch4.t8.v0.1")
     if ref is not None:
         a2.axvline(ref, color="0.5", ls=":", label=f"text: {ref:g}")
     a2.set(xlabel="particle N*", ylabel="mu* = (1 - mu)/N*")
@@ -312,7 +306,7 @@ def table6(mr: xr.Dataset, rd: xr.Dataset, stem: str | Path, paper: dict | None 
     rt = float(mr.attrs["r_over_t"])
     for c in mr.case.values:
         key = f"ch4.t6.{c:g}"
-        text = None if _pv(paper, key) is None else 1e3 * _pv(paper, key)
+        text = None if paper_value(paper, key) is None else 1e3 * paper_value(paper, key)
         d = 1e3 * float(mr.impulse_duration.sel(case=c, form="tabulated"))
         row = {"M/m": c, "duration (ms)": d,
                "power law (ms)": 1e3 * float(mr.impulse_duration.sel(case=c, form="power")),
@@ -337,7 +331,7 @@ def table7(th: xr.Dataset, rd: xr.Dataset, stem: str | Path, paper: dict | None 
     v = float(th.attrs["velocity"])
     for c in th.case.values:
         a = float(th.mu.sel(case=c, form="tabulated", particle=16))
-        text = _pv(paper, f"ch4.t7.rt{c:g}")
+        text = paper_value(paper, f"ch4.t7.rt{c:g}")
         rows.append({"R/t": c, "mu(16)": a,
                      "power law": float(th.mu.sel(case=c, form="power", particle=16)),
                      **_route_columns(rd, "mu16", v, 1.0, float(c)),
@@ -361,7 +355,7 @@ def table8(ln: xr.Dataset, rd: xr.Dataset, stem: str | Path, paper: dict | None 
         rows.append({"case": str(c), "optimum (particles)": float(ln.optimum.sel(case=c)),
                      "fit error": float(ln.optimum_err.sel(case=c)),
                      **_route_columns(rd, "optimum", v, mr, rt),
-                     "text": _pv(paper, key),
+                     "text": paper_value(paper, key),
                      "note": str(ln.optimum_note.sel(case=c).values)})
     return write_table(pd.DataFrame(rows), stem,
                        f"Zhang Table 8 beside the {MODEL}, {_impactor(ln)}: position of "
@@ -378,7 +372,7 @@ def table_mu16(vel: xr.Dataset, rd: xr.Dataset, stem: str | Path,
     keys = MU16_KEYS
     for c in vel.case.values:
         a = float(vel.mu.sel(case=c, form="tabulated", particle=16))
-        text = _pv(paper, f"ch4.mu16.{keys.get(float(c), '')}")
+        text = paper_value(paper, f"ch4.mu16.{keys.get(float(c), '')}")
         rows.append({"velocity (m/s)": c, "mu(16)": a,
                      "power law": float(vel.mu.sel(case=c, form="power", particle=16)),
                      **_route_columns(rd, "mu16", float(c), 1.0, rt),
@@ -423,7 +417,7 @@ def table_impactors(vel: xr.Dataset, mr: xr.Dataset, th: xr.Dataset, ln: xr.Data
         row = {"quantity": label}
         for name in rd.variant.values:
             row[str(name)] = scale * _rd(rd, str(name), var, v, m, r)
-        p = _pv(paper, key)
+        p = paper_value(paper, key)
         row["text"] = None if p is None else scale * p
         rows.append(row)
     desc = "; ".join(f"{n}: {d}" for n, d in zip(rd.variant.values, rd.description.values,
@@ -709,7 +703,7 @@ def fig64b(st: xr.Dataset, stem: str | Path, paper: dict | None = None) -> None:
            label="force past the calibrated range (extrapolated)")
     ax.axhline(st.attrs["yield_stress"] / 1e6, color="r", ls="--",
                label=f"yield {st.attrs['yield_stress'] / 1e6:.0f} MPa")
-    ref = _pv(paper, "ch4.appJ.mises")
+    ref = paper_value(paper, "ch4.appJ.mises")
     if ref is not None:
         ax.axhline(ref / 1e6, color="0.4", ls=":", label=f"text's worst: {ref / 1e6:.0f} MPa")
     ax.set_xticks(x, labels, fontsize=7)

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from granular.figures.plotting import panel_title, plt, save, write_table
+from granular.figures.plotting import panel_title, paper_value, plt, save, write_table
 
 __all__ = ["fig43", "fig44", "fig45", "fig46", "fig47", "fig48", "fig49", "fig50", "fig51",
            "fig52", "table9", "table10", "table_striker", "table_batches", "table_summary",
@@ -30,12 +30,6 @@ MODEL = "DEM: brass cylinders, Palmgren / FE tube law, elliptical-Hertz sphere s
 NOT_DRAWN = ("The run maxima (F_max, alpha_max in the datasets) are not shown: reached "
              "in late collisions that amplify round-off, they are not reproducible.")
 BRASS = {"E": 103.0e9, "rho": 8500.0}
-
-
-def _pv(paper: dict | None, key: str) -> float | None:
-    if not paper or key not in paper or paper[key].get("value") is None:
-        return None
-    return float(paper[key]["value"])
 
 
 def _alpha(ds: xr.Dataset, which: str = "first", ratio: str | None = None) -> np.ndarray:
@@ -110,7 +104,7 @@ def _single(ex: xr.Dataset, sweep: xr.Dataset, stem, paper, case: str, x: str,
                label=f"uniform brass chain: {af[0]:.3f}")
     if ref is not None:
         key, xv, what = ref
-        pv = _pv(paper, key)
+        pv = paper_value(paper, key)
         if pv is not None:
             a2.plot([xv], [pv], "r*", ms=11, label=f"text: {pv:g} ({what})")
     a2.legend(fontsize=7, frameon=False)
@@ -162,7 +156,7 @@ def fig46(ex: xr.Dataset, sweep: xr.Dataset, solid: xr.Dataset, mass: xr.Dataset
             xs, af = np.concatenate([extra[0], xs]), np.concatenate([extra[1], af])
         o = np.argsort(xs)
         a2.plot(xs[o], af[o], mk, color=col, ms=4, label=f"{lab}, first hump")
-    pv = _pv(paper, "ch5.thickness_2.67")
+    pv = paper_value(paper, "ch5.thickness_2.67")
     if pv is not None:
         a2.plot([8.0 / 3.0], [pv], "r*", ms=11, label=f"text: {pv:g} at 2.67")
     a2.set(xlabel="thickness ratio t1,3 / t2", ylabel="compression ratio F3/F1")
@@ -211,12 +205,12 @@ def fig48(ex: xr.Dataset, t2: xr.Dataset, t2s: xr.Dataset, stem: str | Path,
     """Fig. 48: Type II in both readings of the outer parts; (a) force maps at (2, 5,
     1.33) with the two parts' wave speeds and the bound a sqrt(k_max/m), (b) alpha_c
     over mass and modulus at each thickness ratio, one row per reading."""
-    vl, vr = _pv(paper, "ch5.type2.v_launch"), _pv(paper, "ch5.type2.v_receive")
+    vl, vr = paper_value(paper, "ch5.type2.v_launch"), paper_value(paper, "ch5.type2.v_receive")
     rows = [(t2, "type2", "outer R/t 3 tubes"), (t2s, "type2_solid", "outer solid")]
     ncol = max(max(len(np.unique(d.thickness.values)) for d, _, _ in rows), 2)
     fig = plt.figure(figsize=(3.4 * ncol + 1.0, 11.5), constrained_layout=True)
     gs = fig.add_gridspec(4, ncol)
-    z_ref = _pv(paper, "ch5.type2.alpha_10_20_2")
+    z_ref = paper_value(paper, "ch5.type2.alpha_10_20_2")
     for r, (ds, case, label) in enumerate(rows):
         tick = "" if r == 0 else "'"
         a = fig.add_subplot(gs[2 * r, :])
@@ -299,7 +293,7 @@ def fig51(mm: xr.Dataset, mt: xr.Dataset, et: xr.Dataset, stem: str | Path,
         _contour_map(ax, ds, x, y, _alpha(ds, "first", "alpha_total"), xl, yl, title,
                      levels=np.round(np.arange(0.05, 1.5, 0.05), 2), mark_min=True,
                      label="total F5/F1")
-        pv = _pv(paper, key)
+        pv = paper_value(paper, key)
         if pv is not None:
             refs.append(f"{title[4:]} {pv:g}")
     fig.suptitle(f"Two-layer chains, total F5/F1; {MODEL}"
@@ -405,8 +399,8 @@ def table10(exp: xr.Dataset, stem: str | Path, paper: dict | None = None) -> pd.
                 "solid reading": str(d.alpha_c_outer_solid_note.values)}
                if "alpha_c_outer_solid" in exp else {}),
             "alpha_c DEM, first local maxima": float(d.alpha_c_first_max),
-            "text: simulation (FE)": _pv(paper, f"ch5.t10.sim.{c}"),
-            "text: experiment": _pv(paper, f"ch5.t10.exp.{c}"),
+            "text: simulation (FE)": paper_value(paper, f"ch5.t10.sim.{c}"),
+            "text: experiment": paper_value(paper, f"ch5.t10.exp.{c}"),
             "links beyond calibration": int(d.links_beyond_range),
         })
     note = (f"{MODEL.replace('brass', 'steel/Al/nylon')}; steel sphere at 0.53 m/s, guide "
@@ -428,7 +422,7 @@ def table_readings(ex: xr.Dataset, th: xr.Dataset, ths: xr.Dataset, t2: xr.Datas
 
     def add(what, tube, solid, key=None, note=""):
         rows.append({"quantity": what, "outer R/t 3 tubes (t1,3 = 3.175 mm)": tube,
-                     "outer solid (t1,3 = R)": solid, "text": _pv(paper, key or ""),
+                     "outer solid (t1,3 = R)": solid, "text": paper_value(paper, key or ""),
                      "note": note})
 
     def case(name, var):
@@ -486,7 +480,7 @@ def table_striker(st: xr.Dataset, stem: str | Path, paper: dict | None = None
         row = {"case": str(c), **{f"alpha_c {law}": float(v)
                                   for law, v in zip(st.law.values, a, strict=True)},
                "spread (max - min)": float(np.nanmax(a) - np.nanmin(a)),
-               "text": _pv(paper, STRIKER_IDS.get(str(c), "")),
+               "text": paper_value(paper, STRIKER_IDS.get(str(c), "")),
                "F1 elliptical (N)": float(d.F1.sel(law=st.law.values[0]))}
         rows.append(row)
         vr = d.v_receive.values
@@ -494,7 +488,7 @@ def table_striker(st: xr.Dataset, stem: str | Path, paper: dict | None = None
                      **{f"alpha_c {law}": float(v) for law, v in zip(st.law.values, vr,
                                                                       strict=True)},
                      "spread (max - min)": float(np.nanmax(vr) - np.nanmin(vr)),
-                     "text": _pv(paper, "ch5.type2.v_receive") if str(c) == "type2_2_5_1.33"
+                     "text": paper_value(paper, "ch5.type2.v_receive") if str(c) == "type2_2_5_1.33"
                      else None})
     note = ("Striker laws: elliptical = exact elliptical Hertz (the chapter's), "
             "equivalent = circular Hertz with R_e = sqrt(R' R''), palmgren = a line "
@@ -688,6 +682,6 @@ def table_summary(mass, mod, th, t2, two_mm, two_mt, two_et, st, stem,
                   paper: dict | None = None) -> pd.DataFrame:
     """The chapter's headline numbers, text beside pipeline and the striker spread."""
     vals = headline(mass, mod, th, t2, two_mm, two_mt, two_et, st)
-    rows = [{"id": key, "text": _pv(paper, key), "pipeline": v["value"], "how": v["note"]}
+    rows = [{"id": key, "text": paper_value(paper, key), "pipeline": v["value"], "how": v["note"]}
             for key, v in vals.items()]
     return write_table(pd.DataFrame(rows), stem, f"{MODEL}.")

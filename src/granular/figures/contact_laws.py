@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from granular.figures.plotting import panel_title, plt, save, write_table
+from granular.figures.plotting import panel_title, paper_value, plt, save, write_table
 
 __all__ = ["table_box", "fig24a", "fig28", "fig54m", "table_tubes", "table_composites",
            "table_mesh", "values"]
@@ -25,13 +25,6 @@ FE = "plane-strain FE (granular.mechanics)"
 
 
 
-
-
-def _pv(paper: dict | None, key: str) -> float | None:
-    if not paper or key not in paper:
-        return None
-    v = paper[key].get("value")
-    return None if v is None else float(v)
 
 
 def _geometry(ds: xr.Dataset, rt: float) -> xr.Dataset:
@@ -50,7 +43,7 @@ def fig24a(tubes: xr.Dataset, boxed: xr.Dataset, stem: str | Path,
     secant stiffness F/D, where an exponent below one shows as a falling line."""
     g = _geometry(tubes, r_over_t)
     gb = _geometry(boxed, r_over_t)
-    ref = _pv(paper, "ch4.n_rt5.77")
+    ref = paper_value(paper, "ch4.n_rt5.77")
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.8), constrained_layout=True)
     for ds_g, col, mk, name in ((g, "C0", "o", "free"), (gb, "C3", "s", "in the box")):
         D = 4.0 * ds_g.w.values  # set-up reading
@@ -102,7 +95,7 @@ def table_box(boxed: xr.Dataset, tubes: xr.Dataset, stem: str | Path,
                                                   / b.force_free.values[-1]),
             "side bulge at the end, free (um)": 1e6 * float(b.bulge_free.values[-1]),
         })
-    ref = _pv(paper, "ch4.n_rt5.77")
+    ref = paper_value(paper, "ch4.n_rt5.77")
     note = (f"{FE}: two tubes between rigid platens inside rigid frictionless side walls "
             f"{1e6 * boxed.attrs['box_clearance']:.0f} um from each tube (box inner width "
             f"{1e3 * boxed.attrs['box_inner']:.2f} mm, sec. 4.1.1.1); the guide of the "
@@ -130,10 +123,10 @@ def fig28(tubes: xr.Dataset, stem: str | Path, paper: dict | None = None,
     if yl.any():
         a1.plot(rt[yl], n[yl], "o", ms=10, mfc="none", mec="k",
                 label=f"yields before D = {1e3 * tubes.attrs['setup_range']:.2f} mm")
-    ref = _pv(paper, "ch4.n_rt5.77")
+    ref = paper_value(paper, "ch4.n_rt5.77")
     if ref is not None:
         a1.plot([5.77], [ref], "D", color="k", ms=5, label=f"text, R/t = 5.77: {ref:g}")
-    lo = _pv(paper, "ch4.n_solid")
+    lo = paper_value(paper, "ch4.n_solid")
     if lo is not None:
         a1.errorbar([1.0], [0.5 * (lo + 1.15)], yerr=[[0.5 * (1.15 - lo)], [0.5 * (1.15 - lo)]],
                     fmt="none", ecolor="k", capsize=4, label="text, solid: 1.11-1.15")
@@ -217,7 +210,7 @@ def fig54m(cs: xr.Dataset, stem: str | Path, paper: dict | None = None,
                   label=f"Palmgren (Eq. 17), E_e = {E / 1e9:.1f} GPa ({name})")
     lo, hi = cs.attrs["fit_range"]
     a1.axhspan(lo, hi, color="0.92", zorder=0)
-    ref = _pv(paper, "ch2.exponent_ws_static")
+    ref = paper_value(paper, "ch2.exponent_ws_static")
     txt = f"free fit over {lo:g}-{hi:g} N: n = {float(g.n_free):.3f}"
     if ref is not None:
         txt += f" (text's test: {ref:g})"

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from granular.figures.plotting import plt, save, write_table
+from granular.figures.plotting import paper_value, plt, save, write_table
 
 __all__ = ["model_error", "model_error_table", "mu16", "spheres", "spheres_table",
            "switches_table", "table10", "table10_table", "thickness", "thickness_table",
@@ -191,8 +191,7 @@ def mu16(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Pa
     v = ds.velocity.values.astype(float)
     colours = {"sphere": "C0", "tube": "C1"}
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.9), sharey=True, layout="constrained")
-    text = [((paper or {}).get(f"ch4.mu16.{MU16_KEYS.get(float(x), '')}") or {}).get("value")
-            for x in v]
+    text = [paper_value(paper, f"ch4.mu16.{MU16_KEYS.get(float(x), '')}") for x in v]
     for ax, var, tag in zip(axes, ("ratio_lp", "ratio_raw"),
                             (f"(a) low-passed at {ds.attrs['lowpass'] / 1e3:g} kHz",
                              "(b) raw peaks"), strict=True):
@@ -310,7 +309,7 @@ def thickness(hump: float, ds: xr.Dataset, thick: xr.Dataset, stem: str | Path,
                         mfc="none")
             if route == "fe":
                 ax.axvline(1e3 * mk["t_wall"], color="C0", ls=":", lw=1.0)
-        text = ((paper or {}).get(f"ch4.t7.rt{r['r_over_t']:g}") or {}).get("value")
+        text = paper_value(paper, f"ch4.t7.rt{r['r_over_t']:g}")
         ax.set_title(f"R/t = {r['r_over_t']:g}: mu(16) run maxima / incident / first humps: "
                      f"FE {r['fe']:.3g} / {r['fe_incident']:.3g} / {r['fe_hump']:.3g}, "
                      f"point masses {r['tabulated']:.3g} / {r['tabulated_incident']:.3g} / "
@@ -344,7 +343,7 @@ def thickness_table(hump: float, ds: xr.Dataset, thick: xr.Dataset, stem: str | 
     """
     out = []
     for r in _thickness_rows(ds, thick, hump):
-        text = ((paper or {}).get(f"ch4.t7.rt{r['r_over_t']:g}") or {}).get("value")
+        text = paper_value(paper, f"ch4.t7.rt{r['r_over_t']:g}")
         t = np.nan if text is None else float(text)
         out.append({"R/t": r["r_over_t"], "text mu(16)": t, "FE": r["fe"],
                     "FE vs text": r["fe"] / t - 1.0,
@@ -396,6 +395,42 @@ def _t3_id(refs: dict, case: str, role: str) -> str | None:
     return x[0] if isinstance(x, list) else x
 
 
+def _records_panel(ax, c: xr.Dataset, sensors, noun: str, ylabel: str) -> None:
+    """Top panel of :func:`spheres` and :func:`table10`: the FE's records (finest mesh,
+    solid) and the DEM's (dashed) at each sensor, one colour per sensor."""
+    t = 1e6 * c.time.values
+    for j, s in enumerate(sensors):
+        for route, lw, ls, who in (("fe", 1.4, "-", "FE"), ("dem", 1.0, "--", "DEM")):
+            ax.plot(t, c.force.sel(route=route, sensor=s), color=f"C{j}", lw=lw, ls=ls,
+                    label=f"{who}, {noun} {int(s)}")
+    ax.set_xlabel(r"time since impact [$\mu$s]")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7, loc="best")
+
+
+def _text_lines(ax, paper: dict | None, lines) -> None:
+    """The dissertation's values as horizontal lines: ``lines`` of ``(paper id, label,
+    colour)``, with a band of its spread where the id has one."""
+    for pid, label, col in lines:
+        v = paper_value(paper, pid)
+        if v is None:
+            continue
+        ax.axhline(v, color=col, lw=1.0, label=label)
+        pm = (paper or {})[pid].get("pm")
+        if pm:
+            ax.axhspan(v - pm, v + pm, color=col, alpha=0.12, lw=0)
+
+
+def _mesh_axis(ax, x, label: str) -> None:
+    """Bottom panel's x axis: the mesh sweep's values on a log-2 scale, and the legend
+    below the axes (the reference lines span the whole width)."""
+    ax.set_xscale("log", base=2)
+    ax.set_xticks(x, [f"{v:g}" for v in x])
+    ax.set_xlim(min(x) / 1.5, max(x) * 1.5)
+    ax.set_xlabel(label)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+
+
 def spheres(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | None = None
             ) -> list[Path]:
     """Table 3's numerical speed in FE: per case, (top) the sensor-particle forces of
@@ -417,21 +452,13 @@ def spheres(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | None = N
     cases = ds.case.values.astype(str)
     fig, axes = plt.subplots(2, len(cases), figsize=(4.8 * max(len(cases), 1.5), 8.0),
                              squeeze=False)
+    i, j = (int(x) for x in ds.sensor.values)
     for k, case in enumerate(cases):
         c = ds.sel(case=case)
         ax = axes[0, k]
-        t = 1e6 * c.time.values
-        for j, s in enumerate(ds.sensor.values):
-            col = f"C{j}"
-            ax.plot(t, c.force.sel(route="fe", sensor=s), color=col, lw=1.4,
-                    label=f"FE, sphere {int(s)}")
-            ax.plot(t, c.force.sel(route="dem", sensor=s), color=col, lw=1.0, ls="--",
-                    label=f"DEM, sphere {int(s)}")
-        ax.set_xlabel(r"time since impact [$\mu$s]")
-        ax.set_ylabel("sensor-particle force [N]")
+        _records_panel(ax, c, ds.sensor.values, "sphere", "sensor-particle force [N]")
         ax.set_title(f"{c.material.item()}, 2R = {1e3 * float(c.diameter):g} mm, "
                      f"{float(c.velocity):g} m/s", fontsize=9)
-        ax.legend(fontsize=7, loc="best")
         ax = axes[1, k]
         per = ds.mesh.values
         ax.plot(per, c.V_fe, "ko-", label="FE (raw)")
@@ -439,21 +466,10 @@ def spheres(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | None = N
                 label=f"FE (low-passed {ds.attrs['lowpass'] / 1e3:g} kHz)")
         ax.axhline(float(c.V_dem), color="C2", ls="--", label="Hertz DEM, same chain")
         ax.axhline(float(c.V_theory), color="C4", ls=":", label="theory (Eq. 37, 42)")
-        for (role, label), col in zip(_T3[1:], ("C3", "C1"), strict=True):
-            e = (paper or {}).get(_t3_id(refs, case, role))
-            if e and e.get("value") is not None:
-                ax.axhline(float(e["value"]), color=col, lw=1.0, label=label)
-                if e.get("pm"):
-                    ax.axhspan(e["value"] - e["pm"], e["value"] + e["pm"], color=col,
-                               alpha=0.12, lw=0)
-        ax.set_xscale("log", base=2)
-        ax.set_xticks(per, [f"{x:g}" for x in per])
-        ax.set_xlim(per[0] / 1.5, per[-1] * 1.5)
-        ax.set_xlabel("contact radius / contact element size, a / h")
-        i, j = (int(x) for x in ds.sensor.values)
+        _text_lines(ax, paper, [(_t3_id(refs, case, role), label, col) for (role, label), col
+                                in zip(_T3[1:], ("C3", "C1"), strict=True)])
         ax.set_ylabel(f"wave speed ({j} - {i}) 2R / (t$_{{{j}}}$ - t$_{{{i}}}$) [m/s]")
-        # below the axes: the reference lines span the whole width
-        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+        _mesh_axis(ax, per, "contact radius / contact element size, a / h")
     fig.suptitle(f"Table 3's numerical speed: axisymmetric FE of every sphere\n"
                  f"(granular.fe_dynamics) against the Hertz DEM, {int(ds.attrs['count'])} "
                  f"spheres on a rigid wall", fontsize=10)
@@ -472,8 +488,8 @@ def spheres_table(refs: dict, ds: xr.Dataset, stem: str | Path, paper: dict | No
         c = ds.sel(case=case)
         row = {"case": case}
         for role, label in _T3:
-            e = (paper or {}).get(_t3_id(refs, case, role)) or {}
-            row[f"{label} (m/s)"] = np.nan if e.get("value") is None else float(e["value"])
+            v = paper_value(paper, _t3_id(refs, case, role))
+            row[f"{label} (m/s)"] = np.nan if v is None else v
         row["theory (m/s)"] = float(c.V_theory)
         row["DEM (m/s)"] = float(c.V_dem)
         for per in ds.mesh.values:
@@ -525,39 +541,23 @@ def table10(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list
     confs = ds.configuration.values.astype(str)
     fig, axes = plt.subplots(2, len(confs), figsize=(4.8 * max(len(confs), 1.5), 8.0),
                              squeeze=False)
+    i, j = (int(x) for x in ds.sensor.values)
     for k, name in enumerate(confs):
         c = ds.sel(configuration=name)
         ax = axes[0, k]
-        t = 1e6 * c.time.values
-        for j, s in enumerate(ds.sensor.values):
-            col = f"C{j}"
-            ax.plot(t, c.force.sel(route="fe", sensor=s), color=col, lw=1.4,
-                    label=f"FE, contact {int(s)}")
-            ax.plot(t, c.force.sel(route="dem", sensor=s), color=col, lw=1.0, ls="--",
-                    label=f"DEM, contact {int(s)}")
-        ax.set_xlabel(r"time since impact [$\mu$s]")
-        ax.set_ylabel("contact force [N]")
+        _records_panel(ax, c, ds.sensor.values, "contact", "contact force [N]")
         ax.set_title(f"configuration {name}: {ds.attrs['striker']}", fontsize=9)
-        ax.legend(fontsize=7, loc="best")
         ax = axes[1, k]
         h = 1e6 * ds.mesh.values
         ax.plot(h, c.alpha_fe, "ko-", label="FE (plane strain)")
         for route, ls in zip(ds.dem_route.values.astype(str), ("--", ":"), strict=True):
             ax.axhline(float(c.alpha_dem.sel(dem_route=route)), color="C2", ls=ls,
                        label=_DEM_LABELS.get(route, route))
-        for role, label, col in (("sim", "text FE (ABAQUS)", "C3"),
-                                 ("exp", "text experiment", "C1")):
-            e = (paper or {}).get(f"ch5.t10.{role}.{name}")
-            if e and e.get("value") is not None:
-                ax.axhline(float(e["value"]), color=col, lw=1.0, label=label)
-        ax.set_xscale("log", base=2)
-        ax.set_xticks(h, [f"{x:g}" for x in h])
-        ax.set_xlim(h[-1] / 1.5, h[0] * 1.5)
-        ax.invert_xaxis()
-        ax.set_xlabel(r"FE contact element size [$\mu$m] (finer to the right)")
-        i, j = (int(x) for x in ds.sensor.values)
+        _text_lines(ax, paper, [(f"ch5.t10.sim.{name}", "text FE (ABAQUS)", "C3"),
+                                (f"ch5.t10.exp.{name}", "text experiment", "C1")])
         ax.set_ylabel(rf"$\alpha_c = F_{{{j}}} / F_{{{i}}}$ (first humps)")
-        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+        _mesh_axis(ax, h, r"FE contact element size [$\mu$m] (finer to the right)")
+        ax.invert_xaxis()
     fig.suptitle("Table 10's compression ratio: plane-strain FE of every cylinder\n"
                  "(granular.fe_dynamics) against Chapter 5's DEM", fontsize=10)
     fig.tight_layout()
@@ -574,8 +574,8 @@ def table10_table(ds: xr.Dataset, stem: str | Path, paper: dict | None = None
         c = ds.sel(configuration=name)
         row = {"configuration": name}
         for role, label in (("sim", "text FE (ABAQUS)"), ("exp", "text experiment")):
-            e = (paper or {}).get(f"ch5.t10.{role}.{name}") or {}
-            row[label] = np.nan if e.get("value") is None else float(e["value"])
+            v = paper_value(paper, f"ch5.t10.{role}.{name}")
+            row[label] = np.nan if v is None else v
         for route in ds.dem_route.values.astype(str):
             row[_DEM_LABELS.get(route, route)] = float(c.alpha_dem.sel(dem_route=route))
         for h in ds.mesh.values:

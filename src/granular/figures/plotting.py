@@ -1,5 +1,5 @@
 """Shared figure and table helpers: style, saving (PNG and PDF side by side), panel
-labels, tables (CSV and Markdown side by side)."""
+labels, tables (CSV and Markdown side by side), the dissertation's value of a paper id."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import pandas as pd
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-__all__ = ["plt", "save", "panel_label", "panel_title", "write_table"]
+__all__ = ["plt", "save", "panel_label", "panel_title", "paper_value", "write_table"]
 
 _RC = Path(__file__).resolve().parents[2] / "matplotlibrc"
 if _RC.is_file():
@@ -62,3 +62,11 @@ def write_table(df: pd.DataFrame, stem: str | Path, note: str = "",
         md += "\n" + note + "\n"
     stem.with_suffix(".md").write_text(md)
     return df
+
+
+def paper_value(paper: dict | None, key: str) -> float | None:
+    """The dissertation's number of paper id ``key`` in ``paper`` (``{id: {value, pm}}``,
+    config/paper_values.yaml as the workflow passes it), or None where it has none."""
+    if not paper or key not in paper or paper[key].get("value") is None:
+        return None
+    return float(paper[key]["value"])

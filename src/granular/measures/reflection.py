@@ -2,10 +2,13 @@
 reflection may reach the probe within the record (Zhang's Table 7 at thick walls).
 
 Kept apart from :mod:`granular.measures.humps`, which the chapters' studies read: these
-readings are the FE-vs-DEM renderer's (:mod:`granular.figures.fe_dynamics`).
+readings are the FE-vs-DEM renderer's (:mod:`granular.figures.fe_dynamics`) and the FE
+studies'.
 
 * :func:`first_hump_peak`: the first hump's peak (:func:`~granular.measures.humps.
   first_hump`), NaN where the record ends inside it;
+* :func:`closed_first_hump`: the first hump where it has closed within the record, else
+  None (the FE studies refuse such a run: its reading could lie beyond the record);
 * :func:`before_reflection`: the largest value before the pulse is at the wall, taken
   as the time the last particle's record is largest (there the incident pulse and its
   reflection add up); a run long enough for a larger second arrival at the wall would
@@ -16,9 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from granular.measures.humps import first_hump
+from granular.measures.humps import Hump, first_hump
 
-__all__ = ["before_reflection", "first_hump_peak"]
+__all__ = ["before_reflection", "closed_first_hump", "first_hump_peak"]
 
 
 def first_hump_peak(t: np.ndarray, y: np.ndarray, fraction: float) -> float:
@@ -37,6 +40,26 @@ def first_hump_peak(t: np.ndarray, y: np.ndarray, fraction: float) -> float:
         return first_hump(t, y, fraction).peak
     except ValueError:
         return float("nan")
+
+
+def closed_first_hump(t: np.ndarray, y: np.ndarray, fraction: float) -> Hump | None:
+    """``y``'s first hump above ``fraction`` of its maximum
+    (:func:`~granular.measures.humps.first_hump`) where it falls below the threshold
+    again within the record; None where the record ends inside it (or its maximum is
+    the record's last sample), so that its peak may lie beyond the record.
+
+    Parameters
+    ----------
+    t, y : ndarray, shape (R,)
+        Uniform record times [s] and values.
+    fraction : float
+        Threshold as a fraction of the record's maximum, in (0, 1).
+    """
+    try:
+        h = first_hump(t, y, fraction)
+    except ValueError:
+        return None
+    return h if h.stop < len(t) else None
 
 
 def before_reflection(t: np.ndarray, y: np.ndarray, end: np.ndarray

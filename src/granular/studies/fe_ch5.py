@@ -37,6 +37,7 @@ import time
 import numpy as np
 import xarray as xr
 
+from granular.base.checks import positive
 from granular.base.errors import SceneError
 from granular.base.materials import Material, load_materials
 from granular.core.settings import Record
@@ -45,7 +46,7 @@ from granular.fe_dynamics.cylinders import MAX_MODULUS_RATIO, contact_forces, cy
 from granular.fe_dynamics.model import Options
 from granular.fe_dynamics.provenance import fe_hash
 from granular.io.dataset import study_attrs
-from granular.measures.humps import first_hump
+from granular.measures.reflection import closed_first_hump
 from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies import ch5
@@ -100,9 +101,7 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
                 raise SceneError(f"{key}.configurations",
                                  f"configuration {name}'s moduli span {max(ep) / min(ep):.3g}"
                                  f" : 1, above the FE's {MAX_MODULUS_RATIO:g}")
-        d = block.get("duration")
-        if not isinstance(d, (int, float)) or isinstance(d, bool) or not d > 0:
-            raise SceneError(f"{key}.duration", f"must be a number > 0 (s), got {d!r}")
+        positive(block.get("duration"), f"{key}.duration", "s")
         hs = [m.get("h_contact") for m in block.get("meshes") or []]
         if not hs or any(not isinstance(h, (int, float)) or not 0 < h <= R / 4 for h in hs) \
                 or any(b >= a for a, b in zip(hs, hs[1:], strict=False)):
@@ -143,11 +142,8 @@ def ratio(t: np.ndarray, F: np.ndarray, sensors: tuple[int, int], threshold: flo
     """
     peaks, times = [], []
     for k in sensors:
-        try:
-            h = first_hump(t, F[:, k], threshold)
-        except ValueError:  # the maximum is the record's last sample
-            h = None
-        if h is None or h.stop >= t.size:
+        h = closed_first_hump(t, F[:, k], threshold)
+        if h is None:
             raise SceneError("table10.duration", f"contact {k}'s first hump has not "
                                                  f"closed by the record's end "
                                                  f"({t[-1]:.4g} s): run longer")
@@ -166,7 +162,7 @@ def _warm_up(cfg: dict, table: dict[str, Material]) -> None:
                    float(st["velocity"]), 1e-6, a / 8, 0.6, 1e-7,
                    hertz=str(st.get("law", "elliptical")))
     c = next(iter(cfg["configurations"].values()))
-    parts = ch5.experiment_parts({**c, "counts": [1, 1, 1]}, "tube", table[c["launching"]],
+    parts = ch5.experiment_parts(c, "tube", table[c["launching"]],
                                  table[c["tuning"]], [1, 1, 1], 0.5 * a,
                                  float(chain["length"]), 0.0, None)
     sc = build_scene(ch5.parts_scene(parts, chain, st, m, 1e-6), table)

@@ -28,21 +28,22 @@ DEM also leaves out the spheres' own waves and the contact's departure from Hert
 
 from __future__ import annotations
 
-import hashlib
-import json
 import time
 
 import numpy as np
 import xarray as xr
 
+from granular.base.checks import positive
 from granular.base.errors import SceneError
 from granular.base.materials import Material, load_materials
 from granular.fe_dynamics.ch4 import lowpass
+from granular.fe_dynamics.model import Options
+from granular.fe_dynamics.provenance import fe_hash
 from granular.fe_dynamics.spheres import contact_forces, contact_radius, sphere_chain
 from granular.io.dataset import study_attrs
 from granular.measures import waves
-from granular.measures.humps import first_hump
 from granular.measures.instrument import sensor_particle_force
+from granular.measures.reflection import closed_first_hump
 from granular.numerics.integrate import run
 from granular.physics import equivalence as eq
 from granular.scene import build_scene
@@ -77,10 +78,9 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
             raise SceneError(f"{key}.count", f"must be in [{max(sensors) + 1}, 60] (the "
                                              f"sensors {sensors} inside the chain), got "
                                              f"{count}")
-        for name in ("transits", "lowpass", "record_interval"):
-            x = block.get(name)
-            if not isinstance(x, (int, float)) or isinstance(x, bool) or not x > 0:
-                raise SceneError(f"{key}.{name}", f"must be a number > 0, got {x!r}")
+        for name, unit in (("transits", "2R / V_theory"), ("lowpass", "Hz"),
+                           ("record_interval", "s")):
+            positive(block.get(name), f"{key}.{name}", unit)
         per = [m.get("per_radius") for m in block.get("meshes") or []]
         if not per or any(not isinstance(p, (int, float)) or not p >= 1 for p in per) \
                 or any(b <= a for a, b in zip(per, per[1:], strict=False)):
@@ -124,11 +124,8 @@ def speeds(t: np.ndarray, F: np.ndarray, sensors: tuple[int, int], diameter: flo
     for rec in (pf, lowpass(t, pf, fc)):
         times = []
         for k, s in enumerate(sensors):
-            try:
-                h = first_hump(t, rec[:, k], fraction)
-            except ValueError:  # its maximum is the record's last sample
-                h = None
-            if h is None or h.stop >= t.size:
+            h = closed_first_hump(t, rec[:, k], fraction)
+            if h is None:
                 raise SceneError("spheres.transits", f"sphere {s}'s first hump has not "
                                                      f"ended by the record's end "
                                                      f"({t[-1]:.4g} s): run longer")
@@ -216,12 +213,11 @@ def spheres(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
             for k, x in (("h_contact", h), ("elements", ch.conn.shape[0]), ("dt", res.dt),
                          ("steps", res.steps), ("energy_error", res.energy_error)):
                 fe_vars[k][ic, im] = x
-            # the scene's numbers, not the run's timings: the same config hashes alike
-            hashes.append(hashlib.sha256(json.dumps(
-                {"fe": "axisymmetric sphere chain", "case": case, "count": count,
-                 "duration": duration, "h_contact": h, "grading": float(m["grading"]),
-                 "dt": res.dt, "elements": int(ch.conn.shape[0])},
-                sort_keys=True, default=str).encode()).hexdigest())
+            hashes.append(fe_hash(
+                {"dt": res.dt, "elements": int(ch.conn.shape[0]), **ch.info},
+                scene="axisymmetric sphere chain", case=case, count=count,
+                duration=duration, h_contact=h, grading=float(m["grading"]),
+                material=(mat.E, mat.rho, mat.nu)))
         records.append((res.t, pf_fe, np.interp(res.t, r.time, pf_dem[:, 0]),
                         np.interp(res.t, r.time, pf_dem[:, 1])))
     return _dataset(cfg, cases, sensors, v_th, radius, v_fe, v_fe_lp, cpu_fe, fe_vars,
@@ -294,7 +290,7 @@ def _dataset(cfg, cases, sensors, v_th, radius, v_fe, v_fe_lp, cpu_fe, fe_vars, 
         "hump_fraction": float(cfg["sensor"]["hump_fraction"]),
         "dem_energy_error": float(ds.attrs["energy_error"]),
         "fe_energy_error_max": float(np.nanmax(fe_vars["energy_error"])),
-        "fe_energy_tolerance": 1e-4,
+        "fe_energy_tolerance": Options().energy_tolerance,
         "model": "FE: axisymmetric six-node triangles of every sphere, total Lagrangian, "
                  "explicit central differences, smoothed-penalty contact "
                  "(granular.fe_dynamics.spheres); DEM: Hertz point masses (ch3)",
