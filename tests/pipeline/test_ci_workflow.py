@@ -205,6 +205,37 @@ def test_digest_changes_with_an_edit(tmp_path):
     assert code_digest("granular.figures.ch1", root=root) == code_digest("granular.figures.ch1")
 
 
+def test_digest_is_the_same_from_the_scan_cache_or_without_it(tmp_path, monkeypatch):
+    """The imports each file names are kept on disk by content (io.digest.SCAN_CACHE):
+    a warm cache parses no file and gives the digests of a cold one; a damaged cache
+    and an unwritable place for it give them too."""
+    from granular.io import digest as D
+
+    def fresh(cache: Path) -> None:  # a new process: nothing read yet
+        monkeypatch.setattr(D, "SCAN_CACHE", cache)
+        monkeypatch.setattr(D, "_scans", None)
+        D._parse_imports.cache_clear()
+        D._source.cache_clear()
+
+    mods = ("granular.studies.ch1", "granular.figures.ch2", "granular.studies.contact_laws")
+    cache = tmp_path / "scans.json"
+    fresh(cache)
+    cold = [D.code_digest(m) for m in mods]
+    assert cache.is_file() and len(json.loads(cache.read_text())) > 20
+    fresh(cache)
+    scan = D._scan
+    monkeypatch.setattr(D, "_scan", lambda *a: pytest.fail(f"parsed again: {a[1]}"))
+    assert [D.code_digest(m) for m in mods] == cold
+    monkeypatch.setattr(D, "_scan", scan)
+    cache.write_text('{"not": "a list", ')
+    fresh(cache)
+    assert [D.code_digest(m) for m in mods] == cold
+    (tmp_path / "a_file").write_text("")
+    fresh(tmp_path / "a_file" / "scans.json")  # its folder cannot be made
+    assert [D.code_digest(m) for m in mods] == cold
+    fresh(D.SCAN_CACHE)
+
+
 def _deep_merge(base: dict, over: dict) -> dict:
     out = copy.deepcopy(base)
     for k, v in over.items():

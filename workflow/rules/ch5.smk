@@ -37,7 +37,7 @@ _EXP_MATS = {**materials_of(_EXP), **materials_of(
      for k in ("launching", "tuning")])}
 # material classes of the Ashby map (Fig. 52), each row with its source
 with open(_CH5["ashby_classes"]) as _fh:
-    _CLASSES = yaml.safe_load(_fh)["ashby_classes"]
+    _CLASSES = yaml.load(_fh, Loader=_YAML_LOADER)["ashby_classes"]
 
 
 def _fig(inputs, number, kind="R", **kw):

@@ -169,12 +169,20 @@ def merged_cfg(chapter, shared, study):
     return {shared: config[chapter][shared], **config[chapter][study]}
 
 
+_PAPER_TABLES = {}  # path -> the parsed table: several targets ask for it
+# libyaml's safe loader where PyYAML has it (the same documents, about 10 times faster)
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def paper_values_of(*chapters):
     """``{id: {value, pm}}`` of chapters' entries of config/paper_values.yaml, for the
     figures and tables that set the dissertation's numbers beside the pipeline's.
     Studies never receive them: editing a dissertation number reruns no simulation."""
-    with open(config["paper_values"]) as fh:
-        table = yaml.safe_load(fh)
+    path = config["paper_values"]
+    if path not in _PAPER_TABLES:
+        with open(path) as fh:
+            _PAPER_TABLES[path] = yaml.load(fh, Loader=_YAML_LOADER)
+    table = _PAPER_TABLES[path]
     return {e["id"]: {"value": e.get("value"), "pm": e.get("pm")}
             for ch in chapters for e in table.get(ch, [])}
 

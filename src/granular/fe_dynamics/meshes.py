@@ -24,7 +24,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from granular.base.errors import SceneError
 from granular.mechanics.mesh import quarter_mesh
@@ -173,6 +172,10 @@ def half_section(radii: tuple[float, ...], r_void: float = 0.0, h_contact: float
     n = pr.shape[0]
     p_all = np.vstack([pr, pl])
     tol = 1e-10 * R
+    # scipy.spatial here, not at the top: the workflow imports this package on every
+    # parse (check_config), and scipy.spatial alone takes a sixth of a second
+    from scipy.spatial import cKDTree
+
     tree = cKDTree(p_all)
     pairs = tree.query_pairs(tol, output_type="ndarray")
     label = np.arange(2 * n)

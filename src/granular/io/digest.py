@@ -7,7 +7,10 @@ that run Chapter 2's renderers and nothing else, and editing the kernel reruns e
 study (each study module imports the integrator, which imports the kernel).
 
 Imports are found by parsing the source (:mod:`ast`), never by importing it, so a
-digest is cheap enough to compute for every rule when the workflow is parsed. Both
+digest is cheap enough to compute for every rule when the workflow is parsed. What a
+parse found is kept on disk, keyed by the file's content (``__pycache__/`` of the
+package, :data:`SCAN_CACHE`), so that each parse of the workflow (every ``snakemake``
+call, dry runs included) parses only the files that changed. Both
 ``import granular.x`` / ``from granular.x import y`` and relative imports are
 followed, including imports inside functions (deferred imports run the same code).
 The parent packages' ``__init__`` modules are part of a module's closure, as Python
@@ -17,14 +20,27 @@ executes them on import.
 from __future__ import annotations
 
 import ast
+import contextlib
 import hashlib
+import json
+import os
+import sys
 from functools import lru_cache
 from pathlib import Path
 
-__all__ = ["PACKAGE", "code_digest", "module_closure", "module_file"]
+__all__ = ["PACKAGE", "SCAN_CACHE", "code_digest", "module_closure", "module_file"]
 
 PACKAGE = "granular"
 _ROOT = Path(__file__).resolve().parents[1]  # .../src/granular
+#: The imports found in each scanned file, by a hash of the file's name and content:
+#: ``{key: [module, ...]}``. Only a cache: a missing, unreadable or unwritable file
+#: means parsing again, never a different digest.
+SCAN_CACHE = _ROOT / "__pycache__" / "granular-digest-imports.json"
+#: entries kept in SCAN_CACHE (the package and the workflow's scripts are about 120
+#: files; old versions of edited files are dropped first)
+_SCAN_CACHE_SIZE = 2000
+_scans: dict[str, list[str]] | None = None
+_new_scans = 0
 
 
 def module_file(name: str, root: Path = _ROOT) -> Path | None:
@@ -58,12 +74,71 @@ def _imports(path: Path, name: str) -> frozenset[str]:
     return _parse_imports(str(path), name, st.st_mtime_ns, st.st_size)
 
 
+def _scan_cache() -> dict[str, list[str]]:
+    global _scans
+    if _scans is None:
+        try:
+            data = json.loads(SCAN_CACHE.read_text())
+            ok = isinstance(data, dict) and all(
+                isinstance(v, list) and all(isinstance(m, str) for m in v)
+                for v in data.values())
+            _scans = data if ok else {}
+        except (OSError, ValueError):
+            _scans = {}
+    return _scans
+
+
+def _save_scans() -> None:
+    """Write the scans made by this process into :data:`SCAN_CACHE` (atomically: a
+    concurrent parse reads the old file or the new one; if two write, one's new
+    entries are lost, and parsed again next time)."""
+    global _new_scans
+    if not _new_scans:
+        return
+    scans = _scan_cache()
+    keep = dict(list(scans.items())[-_SCAN_CACHE_SIZE:])
+    tmp = SCAN_CACHE.with_name(f".{SCAN_CACHE.name}.{os.getpid()}.tmp")
+    try:
+        SCAN_CACHE.parent.mkdir(exist_ok=True)
+        tmp.write_text(json.dumps(keep, separators=(",", ":")))
+        tmp.replace(SCAN_CACHE)
+    except OSError:
+        # a read-only install, a full disk: parse again next time
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+    _new_scans = 0
+
+
+@lru_cache(maxsize=1024)
+def _source(path_str: str, _mtime: int, _size: int) -> bytes:
+    # one read per file version: a workflow parse digests the same modules many times
+    return Path(path_str).read_bytes()
+
+
+def _read(path: Path) -> bytes:
+    st = path.stat()
+    return _source(str(path), st.st_mtime_ns, st.st_size)
+
+
 @lru_cache(maxsize=1024)
 def _parse_imports(path_str: str, name: str, _mtime: int, _size: int) -> frozenset[str]:
-    # cached per file version: a workflow asks for the same modules many times
+    global _new_scans
     path = Path(path_str)
-    tree = ast.parse(path.read_text(), filename=path_str)
-    is_pkg = path.name == "__init__.py"
+    text = _source(path_str, _mtime, _size)
+    key = hashlib.sha256(f"{sys.version_info[:2]}\0{name}\0{path.name}\0".encode() + text
+                         ).hexdigest()
+    scans = _scan_cache()
+    if key in scans:
+        return frozenset(scans[key])
+    found = _scan(text, path_str, name, path.name == "__init__.py")
+    scans[key] = sorted(found)
+    _new_scans += 1
+    return found
+
+
+def _scan(text: bytes, filename: str, name: str, is_pkg: bool) -> frozenset[str]:
+    """Package modules named by the import statements of one source text."""
+    tree = ast.parse(text, filename=filename)
     here = name.split(".") if is_pkg else name.split(".")[:-1]
     found: set[str] = set()
     for node in ast.walk(tree):
@@ -129,7 +204,9 @@ def module_closure(*modules: str, scripts: tuple[str | Path, ...] = (),
             raise ValueError(f"{m!r} is not a module of the {PACKAGE} package under {root}")
     for s in scripts:
         names.extend(sorted(_imports(Path(s), "__script__")))
-    return {m: Path(p) for m, p in _closure(tuple(sorted(set(names))), root)}
+    closure = {m: Path(p) for m, p in _closure(tuple(sorted(set(names))), root)}
+    _save_scans()
+    return closure
 
 
 def code_digest(*modules: str, scripts: tuple[str | Path, ...] = (),
@@ -142,5 +219,5 @@ def code_digest(*modules: str, scripts: tuple[str | Path, ...] = (),
     """
     h = hashlib.sha256()
     for name, path in module_closure(*modules, scripts=scripts, root=root).items():
-        h.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
+        h.update(name.encode() + b"\0" + _read(path) + b"\0")
     return h.hexdigest()[:16]

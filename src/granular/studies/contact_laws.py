@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
 import xarray as xr
@@ -42,10 +43,14 @@ from granular.base.materials import Material, load_materials
 from granular.base.version import __version__
 from granular.io.dataset import git_commit
 from granular.io.progress import progress
-from granular.mechanics import box as mbox
-from granular.mechanics import cylinders as cyl
 from granular.physics import composite as C
 from granular.studies.common import join_chunks
+
+# the mechanics (scipy, the FE) are imported by the functions that run a study: the
+# workflow imports this module for check_config on every parse (each snakemake call)
+if TYPE_CHECKING:
+    from granular.mechanics import box as mbox
+    from granular.mechanics import cylinders as cyl
 
 __all__ = ["tubes", "merge_tubes", "composites", "mesh_study", "KINDS"]
 
@@ -114,6 +119,7 @@ def _tube_sweep(cfg: dict, materials: dict[str, Material] | None, key: str):
     """Material, outer diameter, length, R/t list and the set-up displacements D with
     their flat displacements ``w = D / 4`` of a tube block (tubes, mesh study); D is
     None for a block sampled over a force range (``force_range``)."""
+    from granular.mechanics import cylinders as cyl
     mat = _material(cfg["material"], materials or load_materials(), key)
     npts = int(cfg["points"])
     D = (None if "force_range" in cfg
@@ -143,6 +149,7 @@ def _tube_curves(cfg: dict, mat: Material, a: float, length: float, rts: list[fl
     """One FE curve per R/t: at the flat displacements ``w``, or (``force_range`` in
     ``cfg``) at displacements log-uniform between those of the range's end forces --
     the sampling a chain needs whose forces span decades (Chapter 5: 0.01-2000 N)."""
+    from granular.mechanics import cylinders as cyl
     out = []
     for rt in progress(rts, f"tubes {cfg['material']}"):
         sec = cyl.tube(mat, a, length, rt)
@@ -157,6 +164,8 @@ def _tube_curves(cfg: dict, mat: Material, a: float, length: float, rts: list[fl
 
 def tubes(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Hollow cylinders over R/t: F(D) and the power law ``F = k D^n`` (Fig. 28)."""
+    from granular.mechanics import box as mbox
+    from granular.mechanics import cylinders as cyl
     t0 = time.perf_counter()
     mat, a, length, rts, D, w = _tube_sweep(cfg, materials, "contact_laws.material")
     npts = int(cfg["points"])
@@ -259,6 +268,8 @@ def merge_tubes(cfg: dict, materials: dict[str, Material] | None = None, inputs=
 def _boxed_curves(cfg: dict, mat: Material, a: float, length: float, rts: list[float],
                   w: np.ndarray | None, nonlinear: bool) -> list[mbox.BoxedCurve]:
     """One boxed and one free FE curve per R/t, on one mesh each (the set-up's w)."""
+    from granular.mechanics import box as mbox
+    from granular.mechanics import cylinders as cyl
     if w is None:
         raise SceneError("contact_laws.box", "a boxed family samples the set-up's range "
                                              "(setup_range), not a force_range")
@@ -279,6 +290,8 @@ def _box_vars(boxed: list[mbox.BoxedCurve], Ds: list[np.ndarray], cfg: dict, a: 
               ) -> dict:
     """The box's extra variables: the free curve on the same mesh and its fit, the
     walls' force, the bulge, where the box's and the guide's walls are first touched."""
+    from granular.mechanics import box as mbox
+    from granular.mechanics import cylinders as cyl
     guide = cfg["box"].get("guide")
     c_guide = mbox.clearance_of(float(guide), a) if guide is not None else np.nan
     dims, g = ("geometry", "point"), ("geometry",)
@@ -337,6 +350,7 @@ def swapped_modulus(p: C.CompositeCylinder) -> float:
 
 def composites(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Core-shell or sandwich cylinders over zeta (zeta*): F(delta) and E_e (Ch. 2)."""
+    from granular.mechanics import cylinders as cyl
     t0 = time.perf_counter()
     table = materials or load_materials()
     configs = list(cfg["configurations"])
@@ -416,6 +430,7 @@ def composites(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Da
 # ----------------------------------------------------------------------------- mesh study
 def mesh_study(cfg: dict, materials: dict[str, Material] | None = None) -> xr.Dataset:
     """Fitted exponent against mesh grading and elements through the wall."""
+    from granular.mechanics import cylinders as cyl
     t0 = time.perf_counter()
     mat, a, length, rts, D, w = _tube_sweep(cfg, materials,
                                             "contact_laws.mesh_study.material")
