@@ -7,7 +7,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import curve_fit
 
 __all__ = ["lognormal", "optimum"]
 
@@ -36,6 +35,8 @@ def optimum(mu: np.ndarray, positions: np.ndarray) -> dict:
         the largest mu* of the fit (``peak``), with its error from the covariance;
         NaN with the reason in ``why`` where mu* has no interior maximum.
     """
+    from scipy.optimize import curve_fit  # here: the workflow's parse imports this module
+
     x = np.asarray(positions, dtype=float)
     y = np.asarray(mu, dtype=float)
     (py, pz), cov = curve_fit(lambda n, a, b: a * n**b, x, y, p0=(1.0, -0.1))

@@ -28,7 +28,7 @@ import xarray as xr
 from granular.base.materials import Material
 from granular.laws import contact as C
 
-from .cylinders import LINK, WALL
+from .readings import LINK, WALL
 
 __all__ = ["READINGS", "law_spec", "calibrated_range", "geometry_of", "series_spec",
            "half_compression", "series_law_spec", "sphere_on_tube_spec"]

@@ -39,6 +39,7 @@ from granular.base.materials import Material
 
 from .fem import Response, build_model, solve_linear, solve_nonlinear
 from .mesh import quarter_mesh
+from .readings import LINK, SETUP, WALL
 
 __all__ = [
     "Section",
@@ -56,9 +57,6 @@ __all__ = [
     "LINK",
     "WALL",
 ]
-
-# approach per unit flat displacement w in each reading (see module doc)
-SETUP, LINK, WALL = 4.0, 2.0, 1.0
 
 
 @dataclass(frozen=True)

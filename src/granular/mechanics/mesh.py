@@ -19,7 +19,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 __all__ = ["QuarterMesh", "quarter_mesh"]
 
@@ -304,6 +303,10 @@ def quarter_mesh(radii: tuple[float, ...], r_void: float = 0.0, h_min: float = 1
     -------
     QuarterMesh
     """
+    # scipy.spatial is imported here, not at the top: the workflow imports the FE
+    # packages on every parse (check_config), and scipy.spatial alone takes 0.2 s
+    from scipy.spatial import cKDTree
+
     radii = tuple(float(r) for r in radii)
     if not radii or any(b <= a for a, b in zip((r_void, *radii[:-1]), radii, strict=True)):
         raise ValueError(f"radii must increase from r_void={r_void}: {radii}")
