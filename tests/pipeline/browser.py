@@ -38,15 +38,16 @@ def chromium(install: bool = True) -> str | None:
     return None
 
 
-def run(binary: str, url: str, *args: str, timeout: float = 300, attempts: int = 2) -> str:
+def run(binary: str, url: str, *args: str, timeout: float = 150, attempts: int = 3) -> str:
     """Run Chromium on ``url`` with :data:`FLAGS`, a fresh profile and ``args``; stdout.
 
     The timeout only guards against a hung browser: a page takes seconds, but beside the
     other test worker's pipeline runs one took over 120 s to start. A browser that hangs
     is started again with a fresh profile, up to ``attempts`` times: headless Chromium
-    with ``--virtual-time-budget`` hung once on a page it had rendered in every run
-    before (a screenshot of the summary view, killed after 600 s), which is the
-    browser's, not the report's."""
+    with ``--virtual-time-budget`` has hung on pages it had rendered in every run before
+    (a screenshot of the summary view, a DOM dump of a subcategory page), which is the
+    browser's, not the report's. Each hang costs the suite the whole timeout, so it is
+    kept near the slowest start seen rather than far above it."""
     for attempt in range(attempts):
         with tempfile.TemporaryDirectory(prefix="granular-chromium-") as profile:
             try:
