@@ -257,7 +257,7 @@ class Target:
     values: Values | None
     paper: dict
     #: its studies integrate chains with the kernel; False: they do not (the FE
-    #: calibrations), and run first, while rule numba_warmup compiles the kernel
+    #: calibrations), and run first once rule numba_warmup has compiled the kernel
     kernel: bool = True
     #: its study jobs' priority (default 0, or 50 for kernel=False): a target of a few
     #: long jobs starts them before the short ones, so that none is left for the end

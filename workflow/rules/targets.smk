@@ -34,8 +34,8 @@ for _t in TARGETS.values():
                 expect=lambda w, t=_t: {p: expected(p) for p in _inputs_of(
                     t.name, t.studies[w.study].inputs)},
                 benchmark=lambda w, t=_t: f"results/benchmarks/{t.name}_study/{w.study}.tsv",
-            # the FE calibrations first (the other chapters read them), while the
-            # kernel is compiled once (rules/warmup.smk)
+            # the FE calibrations first (the other chapters read them), after the
+            # kernel's warm-up (rules/warmup.smk)
             priority: _t.study_priority()
             log:
                 f"results/logs/{_t.name}_{{study}}.log",

@@ -1,10 +1,13 @@
 # numba's cache of the kernel, filled once at the start of a build (granular.studies.
 # warmup): two jobs started together on a cold cache would both compile it. It is an
-# input of every target (rules/targets.smk) and runs first (priority 100), beside the
-# FE calibrations (priority 50, contact_laws: kernel=False), so that on two cores the
-# studies that use the kernel start after it and load the compiled code. It is not an
-# input of the studies themselves: a job that must wait for it would rerun every study
-# when it reruns (or, as an ancient input, hide their own code changes from Snakemake).
+# input of every target (rules/targets.smk) and runs first (priority 100). Given two
+# cores it takes both, compiling the kernel's two halves side by side (warm_in_two:
+# about two thirds of one process's time), so no other job starts beside it: a study
+# that started beside it would compile the whole kernel a second time, and the FE
+# calibrations (priority 50, contact_laws: kernel=False) start right after it. It is
+# not an input of the studies themselves: a job that must wait for it would rerun every
+# study when it reruns (or, as an ancient input, hide their own code changes from
+# Snakemake).
 
 
 rule numba_warmup:
@@ -13,6 +16,7 @@ rule numba_warmup:
     params:
         code=code("granular.studies.warmup", "warmup"),
     priority: 100
+    threads: 2
     log:
         "results/logs/numba_warmup.log",
     benchmark:

@@ -3,8 +3,8 @@
 numba compiles the kernel's functions the first time a process calls them and keeps the
 machine code in ``__pycache__`` beside the sources (``cache=True``). Two jobs started
 together on a cold cache both compile the same code, so a build on two cores pays the
-compilation twice. The workflow runs this module first (rule ``numba_warmup``, while
-the other core runs the FE calibrations, which do not use the kernel); every later
+compilation twice. The workflow runs this module first (rule ``numba_warmup``, on both
+cores: :func:`warm_in_two` compiles the kernel's two halves side by side); every later
 job then loads the code from the cache.
 
 Run:  python -m granular.studies.warmup [FLAG]
@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["main", "warm"]
+__all__ = ["main", "warm", "warm_in_two", "compile_part"]
 
 
 def warm() -> list[tuple[str, float]]:
@@ -89,6 +89,79 @@ def warm() -> list[tuple[str, float]]:
     lantern = kg.build_chain(sheet, chain, 2.0, None)
     timed("lantern chain", lambda: run(lantern, dur, rec, Numerics(safety=600)))
     return out
+
+
+def compile_part(part: str) -> list[tuple[str, float]]:
+    """Compile one half of the kernel for the argument types of a Hertz chain's run,
+    without running the chain: ``"step loop"`` (:func:`granular.numerics.kernel.advance`
+    and its callees) or ``"set-up"`` (what a run calls before its step loop: the step
+    bound, ``start`` with the force loops).
+
+    The kernel's compilation is one process's work, about half of it each part. Two
+    processes that compile one part each, side by side, leave :func:`warm` to load both
+    from the cache (:func:`warm_in_two`). The run goes as far as the step loop's first
+    call, where it stops (the step loop compiled for the arguments' types, or not at
+    all); for the step loop alone ``start`` is skipped too. No result is used, so the
+    values the skipped calls would have written do not matter.
+    """
+    import numba as nb
+
+    from granular.base.materials import Material
+    from granular.core.settings import Numerics, Record
+    from granular.numerics import integrate, kernel
+    from granular.scene.chains import sphere_chain
+
+    class _Stop(Exception):
+        pass
+
+    step_loop = kernel.advance
+    t0 = time.perf_counter()
+
+    def stop(*args):
+        if part == "step loop":
+            step_loop.compile(tuple(nb.typeof(a) for a in args))
+        raise _Stop
+
+    s = sphere_chain(Material("steel", 200e9, 7850.0, 0.3), 6, 0.01, 0.1, wall=True)
+    rec = Record(links=(0, 3), bodies=(), fields=("contact_force",), interval=1e-5)
+    saved = kernel.start, kernel.advance
+    kernel.advance = stop
+    if part == "step loop":
+        kernel.start = lambda *a: None
+    try:
+        if part == "step loop":
+            integrate._integrate(s, 1.0e-4, rec, Numerics(), 1.0e-7, 1.0, s.inv_mass)
+        elif part == "set-up":
+            integrate.run(s, 1.0e-4, rec)
+        else:
+            raise ValueError(f"part: 'step loop' or 'set-up', not {part!r}")
+    except _Stop:
+        pass
+    finally:
+        kernel.start, kernel.advance = saved
+    return [(f"{part}, compiled alone", time.perf_counter() - t0)]
+
+
+def warm_in_two() -> list[tuple[str, float]]:
+    """:func:`warm` after the kernel's two halves were compiled side by side, the set-up
+    in a second process and the step loop in this one (:func:`compile_part`): on two
+    cores about two thirds of :func:`warm`'s time (the callees both halves share are
+    compiled in both). Returns every call's time."""
+    import json
+    import subprocess
+
+    code = ("import json, granular.studies.warmup as w; "
+            "print(json.dumps(w.compile_part('set-up')))")
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+    try:
+        out = compile_part("step loop")
+    finally:
+        stdout, stderr = child.communicate()
+    if child.returncode != 0:
+        raise RuntimeError("the kernel's set-up failed to compile:\n" + stderr[-3000:])
+    out += [tuple(c) for c in json.loads(stdout.strip().splitlines()[-1])]
+    return out + warm()
 
 
 def main(argv: list[str] | None = None, fill=warm,
