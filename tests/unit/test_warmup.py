@@ -38,3 +38,32 @@ def test_the_other_half_writes_the_fe_and_reference_code_to_the_cache(tmp_path):
 
     assert on_disk(fem._svk_kernel) and on_disk(kernels.advance)
     assert on_disk(kernel.link_forces) >= {"array(float64, 1d, C)", "array(float64, 1d, A)"}
+
+
+def test_the_kernels_halves_compile_for_the_types_a_run_passes():
+    """warm_in_two compiles the step loop and the set-up in two processes
+    (compile_part); each half must be compiled for the argument types a real run
+    passes, or the warm-up would fill the cache with versions no study loads. After a
+    real run in this process, compiling each half adds no second version, and the
+    kernel's functions are its own again afterwards."""
+    import pytest
+
+    from granular.base.materials import Material
+    from granular.core.settings import Record
+    from granular.numerics import kernel
+    from granular.numerics.integrate import run
+    from granular.scene.chains import sphere_chain
+
+    steel = Material("steel", 200e9, 7850.0, 0.3)
+    run(sphere_chain(steel, 6, 0.01, 0.1, wall=True), 1e-4,
+        Record(links=(0, 3), bodies=(), fields=("contact_force",), interval=1e-5))
+    start, advance = kernel.start, kernel.advance
+    versions = (len(start.overloads), len(advance.overloads))
+    for part in ("step loop", "set-up"):
+        [(name, seconds)] = warmup.compile_part(part)
+        assert name == f"{part}, compiled alone" and seconds >= 0.0
+    assert kernel.start is start and kernel.advance is advance
+    assert (len(start.overloads), len(advance.overloads)) == versions == (1, 1)
+    with pytest.raises(ValueError, match="'step loop' or 'set-up'"):
+        warmup.compile_part("all of it")
+    assert kernel.start is start and kernel.advance is advance
