@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -41,6 +42,18 @@ def test_every_chapter_ran_and_a_second_run_has_nothing_to_do(ci_run):
                 "results/report/numerics.html", "results/report/inventory.html"):
         assert (ci_run / rel).stat().st_size > 0, rel
     assert dry_jobs(ci_run) == {}
+
+
+def test_the_kernels_warm_up_runs_first_on_both_cores(ci_run):
+    """The build's first job is numba_warmup, and no other job starts before it has
+    finished (rules/warmup.smk, threads: 2): a study beside it would compile the whole
+    kernel a second time. At priority 100 Snakemake started two FE calibrations (50
+    each) before it instead."""
+    log = sorted((ci_run / ".snakemake" / "log").glob("*.snakemake.log"))[0].read_text()
+    starts = [(m.start(), m.group(1)) for m in re.finditer(r"^localrule (\w+):", log, re.M)]
+    assert starts[0][1] == "numba_warmup", starts[:3]
+    done = re.search(r"^Finished jobid: \d+ \(Rule: numba_warmup\)", log, re.M)
+    assert done and done.start() < starts[1][0], starts[:3]
 
 
 def test_lint_reports_nothing(ci_run):

@@ -1,6 +1,6 @@
 # numba's cache of the kernel, filled once at the start of a build (granular.studies.
 # warmup): two jobs started together on a cold cache would both compile it. It is an
-# input of every target (rules/targets.smk) and runs first (priority 100). Given two
+# input of every target (rules/targets.smk) and runs first (priority 1000). Given two
 # cores it takes both, compiling the kernel's two halves side by side (warm_in_two:
 # about two thirds of one process's time), so no other job starts beside it: a study
 # that started beside it would compile the whole kernel a second time, and the FE
@@ -15,7 +15,10 @@ rule numba_warmup:
         WARMUP,
     params:
         code=code("granular.studies.warmup", "warmup"),
-    priority: 100
+    # above the sum of the priorities of the jobs that could take its two cores instead
+    # (two FE calibrations, 50 each: Snakemake's scheduler maximizes the summed priority
+    # of the jobs it starts, so at 100 it started those first)
+    priority: 1000
     threads: 2
     log:
         "results/logs/numba_warmup.log",

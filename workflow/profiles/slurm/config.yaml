@@ -18,6 +18,9 @@ default-resources:
   mem_mb: 2000
   cpus_per_task: 1
 set-resources:
+  numba_warmup:
+    # its two processes (threads: 2, rules/warmup.smk)
+    cpus_per_task: 2
   ch1_study:
     runtime: 15
     mem_mb: 2000
