@@ -240,13 +240,13 @@ def test_digest_is_the_same_from_the_scan_cache_or_without_it(tmp_path, monkeypa
     monkeypatch.setattr(D, "_scan", lambda *a: pytest.fail(f"parsed again: {a[1]}"))
     assert [D.code_digest(m) for m in mods] == cold
     monkeypatch.setattr(D, "_scan", scan)
-    cache.write_text('{"not": "a list", ')
-    fresh(cache)
-    assert [D.code_digest(m) for m in mods] == cold
+    for damaged in ('{"not": "a list", ', '{"key": "not a list"}', '[1, 2]'):
+        cache.write_text(damaged)
+        fresh(cache)
+        assert [D.code_digest(m) for m in mods] == cold, damaged
     (tmp_path / "a_file").write_text("")
     fresh(tmp_path / "a_file" / "scans.json")  # its folder cannot be made
     assert [D.code_digest(m) for m in mods] == cold
-    fresh(D.SCAN_CACHE)
 
 
 def _deep_merge(base: dict, over: dict) -> dict:

@@ -22,9 +22,11 @@ from __future__ import annotations
 import ast
 import contextlib
 import hashlib
+import inspect
 import json
 import os
 import sys
+import tempfile
 from functools import lru_cache
 from pathlib import Path
 
@@ -32,12 +34,12 @@ __all__ = ["PACKAGE", "SCAN_CACHE", "code_digest", "module_closure", "module_fil
 
 PACKAGE = "granular"
 _ROOT = Path(__file__).resolve().parents[1]  # .../src/granular
-#: The imports found in each scanned file, by a hash of the file's name and content:
-#: ``{key: [module, ...]}``. Only a cache: a missing, unreadable or unwritable file
-#: means parsing again, never a different digest.
+#: The imports found in each scanned file, by a hash of the file's name and content
+#: and of the scanner's own code: ``{key: [module, ...]}``. Only a cache: a missing,
+#: unreadable or unwritable file means parsing again, never a different digest.
 SCAN_CACHE = _ROOT / "__pycache__" / "granular-digest-imports.json"
 #: entries kept in SCAN_CACHE (the package and the workflow's scripts are about 120
-#: files; old versions of edited files are dropped first)
+#: files; the entries written longest ago are dropped first)
 _SCAN_CACHE_SIZE = 2000
 _scans: dict[str, list[str]] | None = None
 _new_scans = 0
@@ -97,36 +99,38 @@ def _save_scans() -> None:
         return
     scans = _scan_cache()
     keep = dict(list(scans.items())[-_SCAN_CACHE_SIZE:])
-    tmp = SCAN_CACHE.with_name(f".{SCAN_CACHE.name}.{os.getpid()}.tmp")
+    tmp = None
     try:
         SCAN_CACHE.parent.mkdir(exist_ok=True)
-        tmp.write_text(json.dumps(keep, separators=(",", ":")))
-        tmp.replace(SCAN_CACHE)
+        # a unique name (parses on two hosts sharing the folder may have one pid)
+        fd, tmp = tempfile.mkstemp(prefix=f".{SCAN_CACHE.name}.", suffix=".tmp",
+                                   dir=SCAN_CACHE.parent)
+        with os.fdopen(fd, "w") as fh:
+            fh.write(json.dumps(keep, separators=(",", ":")))
+        os.replace(tmp, SCAN_CACHE)
     except OSError:
         # a read-only install, a full disk: parse again next time
-        with contextlib.suppress(OSError):
-            tmp.unlink(missing_ok=True)
+        if tmp is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
     _new_scans = 0
 
 
-@lru_cache(maxsize=1024)
-def _source(path_str: str, _mtime: int, _size: int) -> bytes:
-    # one read per file version: a workflow parse digests the same modules many times
-    return Path(path_str).read_bytes()
-
-
-def _read(path: Path) -> bytes:
-    st = path.stat()
-    return _source(str(path), st.st_mtime_ns, st.st_size)
+@lru_cache(maxsize=1)
+def _scanner() -> str:
+    """Hash of the scanner's own code: a scan cached by another version of it is not
+    used."""
+    return hashlib.sha256((inspect.getsource(_scan) + PACKAGE).encode()).hexdigest()[:16]
 
 
 @lru_cache(maxsize=1024)
 def _parse_imports(path_str: str, name: str, _mtime: int, _size: int) -> frozenset[str]:
+    # cached per file version: a workflow asks for the same modules many times
     global _new_scans
     path = Path(path_str)
-    text = _source(path_str, _mtime, _size)
-    key = hashlib.sha256(f"{sys.version_info[:2]}\0{name}\0{path.name}\0".encode() + text
-                         ).hexdigest()
+    text = path.read_bytes()
+    key = hashlib.sha256(f"{sys.version_info[:2]}\0{_scanner()}\0{name}\0{path.name}\0"
+                         .encode() + text).hexdigest()
     scans = _scan_cache()
     if key in scans:
         return frozenset(scans[key])
@@ -219,5 +223,5 @@ def code_digest(*modules: str, scripts: tuple[str | Path, ...] = (),
     """
     h = hashlib.sha256()
     for name, path in module_closure(*modules, scripts=scripts, root=root).items():
-        h.update(name.encode() + b"\0" + _read(path) + b"\0")
+        h.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()[:16]

@@ -10,5 +10,7 @@ Chapter 5, and the effective modulus of core-shell and sandwich particles of Cha
   against a rigid flat (small strain, or total-Lagrangian St. Venant-Kirchhoff);
 * :mod:`.cylinders` -- the compression of one cylinder between two flats, its limits
   (Johnson's disc formula, Roark's ring, Hertz's half-width), the power-law fit and
-  the link laws of the chain.
+  the link laws of the chain;
+* :mod:`.readings` -- the set-up's readings of one curve (platen, link, wall), apart so
+  that :mod:`.calibrated` reads calibrations without importing the FE solver.
 """

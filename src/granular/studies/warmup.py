@@ -149,18 +149,26 @@ def warm_in_two() -> list[tuple[str, float]]:
     compiled in both). Returns every call's time."""
     import json
     import subprocess
+    import tempfile
 
     code = ("import json, granular.studies.warmup as w; "
             "print(json.dumps(w.compile_part('set-up')))")
-    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True)
-    try:
-        out = compile_part("step loop")
-    finally:
-        stdout, stderr = child.communicate()
-    if child.returncode != 0:
-        raise RuntimeError("the kernel's set-up failed to compile:\n" + stderr[-3000:])
-    out += [tuple(c) for c in json.loads(stdout.strip().splitlines()[-1])]
+    # the child's output goes to files, not pipes: read only at the end, a pipe that
+    # fills (numba's warnings) would stop the child until then
+    with tempfile.TemporaryFile("w+") as fout, tempfile.TemporaryFile("w+") as ferr:
+        child = subprocess.Popen([sys.executable, "-c", code], stdout=fout, stderr=ferr,
+                                 text=True)
+        try:
+            out = compile_part("step loop")
+        finally:
+            child.wait()
+        fout.seek(0)
+        ferr.seek(0)
+        lines = fout.read().strip().splitlines()
+        if child.returncode != 0 or not lines:
+            raise RuntimeError(f"the kernel's set-up failed to compile (exit "
+                               f"{child.returncode}):\n" + ferr.read()[-3000:])
+    out += [tuple(c) for c in json.loads(lines[-1])]
     return out + warm()
 
 
