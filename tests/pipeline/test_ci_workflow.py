@@ -228,7 +228,6 @@ def test_digest_is_the_same_from_the_scan_cache_or_without_it(tmp_path, monkeypa
         monkeypatch.setattr(D, "SCAN_CACHE", cache)
         monkeypatch.setattr(D, "_scans", None)
         D._parse_imports.cache_clear()
-        D._source.cache_clear()
 
     mods = ("granular.studies.ch1", "granular.figures.ch2", "granular.studies.contact_laws")
     cache = tmp_path / "scans.json"
