@@ -36,10 +36,15 @@ def first_hump_peak(t: np.ndarray, y: np.ndarray, fraction: float) -> float:
     fraction : float
         Threshold as a fraction of the record's maximum, in (0, 1).
     """
+    h = _first_hump_or_none(t, y, fraction)
+    return float("nan") if h is None else h.peak
+
+
+def _first_hump_or_none(t: np.ndarray, y: np.ndarray, fraction: float) -> Hump | None:
     try:
-        return first_hump(t, y, fraction).peak
-    except ValueError:
-        return float("nan")
+        return first_hump(t, y, fraction)
+    except ValueError:  # no hump to read
+        return None
 
 
 def closed_first_hump(t: np.ndarray, y: np.ndarray, fraction: float) -> Hump | None:
@@ -48,18 +53,10 @@ def closed_first_hump(t: np.ndarray, y: np.ndarray, fraction: float) -> Hump | N
     again within the record; None where the record ends inside it (or its maximum is
     the record's last sample), so that its peak may lie beyond the record.
 
-    Parameters
-    ----------
-    t, y : ndarray, shape (R,)
-        Uniform record times [s] and values.
-    fraction : float
-        Threshold as a fraction of the record's maximum, in (0, 1).
+    Parameters: as :func:`first_hump_peak`.
     """
-    try:
-        h = first_hump(t, y, fraction)
-    except ValueError:
-        return None
-    return h if h.stop < len(t) else None
+    h = _first_hump_or_none(t, y, fraction)
+    return h if h is not None and h.stop < len(t) else None
 
 
 def before_reflection(t: np.ndarray, y: np.ndarray, end: np.ndarray
