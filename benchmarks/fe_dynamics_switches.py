@@ -1,12 +1,13 @@
 """The FE's ingredient switches on the fe_dynamics target's reduced scene (issue 22).
 
 Runs :func:`granular.studies.fe_dynamics.switches` (small strain, the two guides, bulk
-viscosity; beside them the chain study's point masses and sphere impactor) on the
+viscosity; beside them the chain study's point masses and the other impactor; the
+base run's impactor by ``--impactor``, default the tube) on the
 reduced set of config/fe_dynamics.yaml, reading the chain study's dataset of a default
 build (results/fe_dynamics/chain.nc), and writes benchmarks/fe_dynamics_switches.md.
 The pipeline runs the same study on the full set only (its CPU budget).
 
-    PYTHONPATH=src python benchmarks/fe_dynamics_switches.py
+    PYTHONPATH=src python benchmarks/fe_dynamics_switches.py [--impactor sphere]
 """
 
 from __future__ import annotations
@@ -29,11 +30,18 @@ REPO = Path(__file__).resolve().parents[1]
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--chain", type=Path, default=REPO / "results" / "fe_dynamics" / "chain.nc")
-    ap.add_argument("--out", type=Path, default=REPO / "benchmarks" / "fe_dynamics_switches.md")
+    ap.add_argument("--impactor", choices=("tube", "sphere"), default="tube",
+                    help="the base run's impactor (the full set's is the sphere)")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="default benchmarks/fe_dynamics_switches.md (tube), "
+                         "fe_dynamics_switches_sphere.md (sphere)")
     args = ap.parse_args(argv)
+    if args.out is None:
+        tail = "" if args.impactor == "tube" else "_sphere"
+        args.out = REPO / "benchmarks" / f"fe_dynamics_switches{tail}.md"
     cfg = yaml.safe_load((REPO / "config" / "fe_dynamics.yaml").read_text())["fe_dynamics"]
     red = {"set": "reduced", "chain": cfg["chain"], **cfg["sets"]["reduced"],
-           "switches": list(SWITCHES)}
+           "switches": list(SWITCHES), "switch_impactor": args.impactor}
     with xr.open_dataset(args.chain) as f:
         if f.attrs.get("set") != "reduced" or f.attrs.get("count") != red["count"]:
             raise SystemExit(f"{args.chain} is not the reduced set's chain study")
@@ -55,7 +63,8 @@ def main(argv: list[str] | None = None) -> None:
         "# fe_dynamics: the FE's ingredients one at a time (measured)",
         "",
         f"Reduced set of config/fe_dynamics.yaml ({red['count']} tubes, R/t = "
-        f"{cfg['chain']['r_over_t']}, M/m = {cfg['chain']['mass_ratio']}, tube impactor, "
+        f"{cfg['chain']['r_over_t']}, M/m = {cfg['chain']['mass_ratio']}, "
+        f"{args.impactor} impactor, "
         f"velocities {speeds} m/s on the "
         "meshes of its cases); base = the chain study's FE run (large rotations, no guide, "
         "no bulk viscosity). Guides: rigid frictionless walls at half the clearance "

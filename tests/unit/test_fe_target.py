@@ -224,6 +224,51 @@ def test_split_chain_study_merges_to_the_one_job(cal_path, tmp_path):
     assert e.value.key == "sets.full.chunks"
 
 
+def test_split_switch_study_on_the_sphere_merges_to_the_one_job(cal_path, tmp_path):
+    """The full set's switches: the base run with the PTFE sphere (``switch_impactor``)
+    at ``switch_velocities`` (a subset of the cases), one job per velocity. Its base,
+    point-mass and tube-impactor rows are the chain study's sphere, sphere-point-mass
+    and tube FE numbers; merged, the chunks equal the one job bitwise (but the CPU
+    times), and the ratio's velocity change is taken over both velocities; a velocity
+    that is not a case's is refused, naming the key."""
+    cfg = {**_ci_cfg(), "duration": 1.0e-4,
+           "cases": [{"velocity": v, "n_through": 1} for v in (0.1, 1.0, 10.0)]}
+    path = tmp_path / "chain.nc"
+    chain = FD.chain(cfg, inputs=[str(cal_path)])
+    chain.to_netcdf(path)
+    sw_cfg = {**cfg, "switches": ["small_strain"], "switch_impactor": "sphere",
+              "switch_velocities": [0.1, 10.0]}
+    whole = FD.switches(sw_cfg, inputs=[str(path)])
+    assert list(whole.velocity.values) == [0.1, 10.0]
+    assert list(whole.variant.values) == ["base", "small_strain", "point_masses",
+                                          "tube_impactor"]
+    for v in (0.1, 10.0):
+        b, c = whole.sel(velocity=v), chain.sel(velocity=v)
+        for var, imp, route in (("base", "sphere", "fe"), ("point_masses", "sphere", "tabulated"),
+                                ("tube_impactor", "tube", "fe")):
+            assert float(b.ratio_lp.sel(variant=var)) == float(
+                c.ratio_lp.sel(impactor=imp, route=route)), (v, var)
+    r = whole.ratio_lp
+    np.testing.assert_allclose(whole.ratio_velocity_change.values,
+                               (r.sel(velocity=10.0) / r.sel(velocity=0.1)).values, rtol=1e-15)
+    paths = []
+    for k in range(2):
+        part = FD.switches({**sw_cfg, "chunk": k, "chunks": 2}, inputs=[str(path)])
+        paths.append(tmp_path / f"switches.{k}.nc")
+        part.to_netcdf(paths[-1])
+    merged = FD.merge_switches({}, inputs=[str(p) for p in paths])
+    for name in whole.data_vars:
+        if "nondeterministic" not in whole[name].attrs:
+            np.testing.assert_array_equal(merged[name].values, whole[name].values,
+                                          err_msg=name)
+    assert merged.attrs["n_runs"] == whole.attrs["n_runs"] == 2
+    assert merged.attrs["fe_energy_error_max"] == whole.attrs["fe_energy_error_max"]
+    with pytest.raises(SceneError) as e:
+        FD.check_config({**CFG, "sets": {**CFG["sets"], "full": {
+            **CFG["sets"]["full"], "switch_velocities": [0.1, 3.0]}}})
+    assert e.value.key == "sets.full.switch_velocities"
+
+
 def test_values_are_the_text_mu16_only_on_its_chain(chain_ds, tmp_path):
     """The paper rows ``@fe`` (PTFE sphere) and ``@fe_tube_impactor`` are the FE's
     low-passed F_16/F_1, given only where the dataset is the text's chain (20 tubes,

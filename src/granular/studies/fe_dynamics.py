@@ -64,8 +64,9 @@ from granular.scene import build_scene
 from granular.studies import ch4_hc
 from granular.studies.common import TIMING, integer, join_chunks
 
-__all__ = ["check_config", "chain", "fe_hash", "fe_run", "measures", "merge_chain", "momentum_of",
-           "switches", "thickness", "IMPACTORS", "QUANTITIES", "ROUTES", "SWITCHES"]
+__all__ = ["check_config", "chain", "fe_hash", "fe_run", "measures", "merge_chain",
+           "merge_switches", "momentum_of", "switches", "thickness", "IMPACTORS",
+           "QUANTITIES", "ROUTES", "SWITCHES"]
 
 IMPACTORS = ("tube", "sphere")
 #: the FE first, then the DEM routes (the calibration's two forms, ch4_hc.FORMS)
@@ -113,6 +114,15 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
         if not 1 <= n <= max(len(vs), 1):
             raise SceneError(f"sets.{sname}.chunks", f"must be in [1, number of cases = "
                                                      f"{len(vs)}], got {n}")
+        sv = s.get("switch_velocities")
+        if sv is not None and (not sv or any(float(x) not in vs for x in sv)
+                               or len(set(sv)) != len(sv)):
+            raise SceneError(f"sets.{sname}.switch_velocities",
+                             f"must be distinct velocities of the set's cases {vs}, got {sv}")
+        imp = s.get("switch_impactor", "tube")
+        if imp not in IMPACTORS:
+            raise SceneError(f"sets.{sname}.switch_impactor",
+                             f"must be one of {IMPACTORS}, got {imp!r}")
     table = materials or load_materials()
     sc = cfg.get("chain") or {}
     for key, mat in (("chain.material", sc.get("material")),
@@ -436,18 +446,23 @@ def chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                     inputs)
 
 
-def _share(cfg: dict) -> list[dict]:
-    """The cases a job runs: all of them, or with ``chunks`` n the ``chunk``-th k of n
-    jobs the cases k, k + n, k + 2n, ... (each case is its own runs, so a split study
-    merged by :func:`merge_chain` holds the one job's numbers)."""
-    cases = list(cfg["cases"])
+def _chunk_of(items: list, cfg: dict, key: str, what: str) -> list:
+    """The share of ``items`` a job runs: all of them, or with ``chunks`` n the
+    ``chunk``-th k of n jobs the items k, k + n, k + 2n, ... (each item is its own runs,
+    so a split study merged by :func:`merge_chain` or :func:`merge_switches` holds the
+    one job's numbers)."""
     if "chunks" not in cfg:
-        return cases
+        return items
     k, n = int(cfg.get("chunk", 0)), int(cfg["chunks"])
-    if not 0 <= k < n <= len(cases):
-        raise SceneError("fe_dynamics.chunks", f"chunk {k} of {n} must be in [0, {n}) "
-                                               f"with {n} <= {len(cases)} cases")
-    return cases[k::n]
+    if not 0 <= k < n <= len(items):
+        raise SceneError(key, f"chunk {k} of {n} must be in [0, {n}) with {n} <= "
+                              f"{len(items)} {what}")
+    return items[k::n]
+
+
+def _share(cfg: dict) -> list[dict]:
+    """The cases a chain job runs (:func:`_chunk_of`)."""
+    return _chunk_of(list(cfg["cases"]), cfg, "fe_dynamics.chunks", "cases")
 
 
 #: attributes of a chunk that its merge combines (the rest are the chunks' common ones)
@@ -470,17 +485,25 @@ def merge_chain(cfg: dict, materials: dict[str, Material] | None = None, inputs=
     """
     ds, parts = join_chunks(inputs, "velocity", "velocity", "cases_velocity",
                             "fe_dynamics.chunks", "velocities", compat="equals", join="exact")
+    ds.attrs = _merged_attrs(parts)
+    return ds
+
+
+def _merged_attrs(parts: list[xr.Dataset]) -> dict:
+    """The global attributes of a merged split study: the first chunk's, with those of
+    :data:`_MERGED_ATTRS` combined over the chunks, the checks' notes joined, and the
+    scene hash the hash of the chunks' hashes."""
     attrs = {k: v for k, v in parts[0].attrs.items() if k not in ("chunk", "chunks")}
     for k, how in _MERGED_ATTRS.items():
         if k in attrs:
             attrs[k] = type(attrs[k])(how(p.attrs[k] for p in parts))
-    notes = sorted({p.attrs.get("checks_note", "") for p in parts} - {""})
-    attrs["checks_note"] = "; ".join(notes)
+    if "checks_note" in attrs:
+        notes = sorted({p.attrs.get("checks_note", "") for p in parts} - {""})
+        attrs["checks_note"] = "; ".join(notes)
     attrs["scene_hash"] = hashlib.sha256(
         "".join(str(p.attrs["scene_hash"]) for p in parts).encode()).hexdigest()
     attrs["chunks_merged"] = len(parts)
-    ds.attrs = attrs
-    return ds
+    return attrs
 
 
 def _dataset(cfg, cases, q, cpu, fe_vars, series, t_series, dem_results, hashes, inputs
@@ -516,47 +539,80 @@ def _dataset(cfg, cases, q, cpu, fe_vars, series, t_series, dem_results, hashes,
     return ds
 
 
+def _switch_cases(cfg: dict) -> list[dict]:
+    """The cases the switch study runs: those at ``switch_velocities`` (default: every
+    case), or with ``chunks`` n the ``chunk``-th k of n jobs the k-th, (k + n)-th, ... of
+    them (each velocity is its own runs, so :func:`merge_switches` joins the one job's
+    numbers)."""
+    wanted = cfg.get("switch_velocities")
+    keep = None if wanted is None else {float(x) for x in wanted}
+    cases = [c for c in cfg["cases"] if keep is None or float(c["velocity"]) in keep]
+    return _chunk_of(cases, cfg, "fe_dynamics.switch_velocities", "velocities")
+
+
+def _velocity_change(ds: xr.Dataset) -> xr.Dataset:
+    """``ratio_velocity_change``: each variant's F_N / F_1 (low-passed) at the highest
+    velocity of the dataset over the lowest."""
+    r = ds.ratio_lp
+    hi, lo = r.sel(velocity=float(ds.velocity.max())), r.sel(velocity=float(ds.velocity.min()))
+    return ds.assign(ratio_velocity_change=(
+        ("variant",), (hi / lo).values,
+        {"units": "1", "long_name": "F_N / F_1 (low-passed) at the highest velocity over "
+                                   "the lowest"}))
+
+
 def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
              ) -> xr.Dataset:
     """The FE's ingredients one at a time on the same scene (issue 22): each switch of
     :data:`SWITCHES` named in ``cfg["switches"]`` against the FE base run, beside the
     other two ingredients the ``chain`` study (``inputs[0]``) already holds: ring
-    dynamics off (the point masses on the tabulated calibration) and the impactor (the
-    PTFE sphere for the tube). Tube impactor throughout.
+    dynamics off (the point masses on the tabulated calibration, the same impactor) and
+    the other impactor.
+
+    Parameters
+    ----------
+    cfg : dict
+        The chain study's, with ``switches`` (names of :data:`SWITCHES`),
+        ``switch_impactor`` (one of :data:`IMPACTORS`: the base run's; default tube) and
+        ``switch_velocities`` (a subset of the cases' velocities; default all), and
+        optionally ``chunk``, ``chunks`` (:func:`_switch_cases`).
 
     Returns
     -------
     xarray.Dataset
-        Dimensions ``velocity`` and ``variant`` (base, the switches, point_masses,
-        sphere_impactor): the quantities of :data:`QUANTITIES`, the FE's energy error and
-        step, ``ratio_velocity_change`` (ratio at the highest over the lowest velocity)
-        and the CPU time.
+        Dimensions ``velocity`` and ``variant`` (base, the switches, point_masses, the
+        other impactor's ``<impactor>_impactor``): the quantities of :data:`QUANTITIES`,
+        the FE's energy error and step, ``ratio_velocity_change`` (ratio at the highest
+        over the lowest velocity) and the CPU time.
     """
     base, table, sc, count, probe, duration, fc, frac = _setup(
         cfg, materials, inputs, "the chain study's dataset (results/fe_dynamics/chain.nc)")
+    imp = str(cfg.get("switch_impactor", "tube"))
+    other = next(i for i in IMPACTORS if i != imp)
     names = list(cfg["switches"])
-    variants = ["base", *names, "point_masses", "sphere_impactor"]
-    nv, nw = len(cfg["cases"]), len(variants)
+    variants = ["base", *names, "point_masses", f"{other}_impactor"]
+    cases = _switch_cases(cfg)
+    nv, nw = len(cases), len(variants)
     q = {name: np.full((nv, nw), np.nan) for name, _, _ in QUANTITIES}
     cpu, eerr, dt = (np.full((nv, nw), np.nan) for _ in range(3))
     hashes = []
-    for iv, case in enumerate(cfg["cases"]):
+    for iv, case in enumerate(cases):
         v = float(case["velocity"])
         b = base.sel(velocity=v)
         # the ingredients the chain study ran already
-        for var, route, imp in (("base", "fe", "tube"), ("point_masses", "tabulated", "tube"),
-                                ("sphere_impactor", "fe", "sphere")):
+        for var, route, im in (("base", "fe", imp), ("point_masses", "tabulated", imp),
+                               (f"{other}_impactor", "fe", other)):
             iw = variants.index(var)
             for name, _, _ in QUANTITIES:
-                q[name][iv, iw] = float(b[name].sel(impactor=imp, route=route))
-            cpu[iv, iw] = float(b.cpu_time.sel(impactor=imp, route=route))
+                q[name][iv, iw] = float(b[name].sel(impactor=im, route=route))
+            cpu[iv, iw] = float(b.cpu_time.sel(impactor=im, route=route))
             if route == "fe":
-                eerr[iv, iw] = float(b.fe_energy_error.sel(impactor=imp))
-                dt[iv, iw] = float(b.fe_dt.sel(impactor=imp))
+                eerr[iv, iw] = float(b.fe_energy_error.sel(impactor=im))
+                dt[iv, iw] = float(b.fe_dt.sel(impactor=im))
         for name in names:
             iw = variants.index(name)
             t0 = time.process_time()
-            res = fe_run(sc, table, count, v, int(case["n_through"]), duration, "tube",
+            res = fe_run(sc, table, count, v, int(case["n_through"]), duration, imp,
                          switch=SWITCHES[name])
             cpu[iv, iw] = time.process_time() - t0
             for k, val in measures(res.t, res.contact_force, probe, fc, frac,
@@ -564,13 +620,13 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 q[k][iv, iw] = val
             eerr[iv, iw] = float(res.info["energy_error"])
             dt[iv, iw] = float(res.info["dt"])
-            hashes.append(fe_hash(res.info, case=case, switch=name))
-    vel = [float(c["velocity"]) for c in cfg["cases"]]
+            hashes.append(fe_hash(res.info, case=case, switch=name, impactor=imp))
+    vel = [float(c["velocity"]) for c in cases]
     coords = {
         "velocity": ("velocity", vel, {"units": "m s-1", "long_name": "impact velocity"}),
-        "variant": ("variant", variants, {"units": "1", "long_name": "the FE base run, one "
-                    "ingredient switched, ring dynamics off (point masses on the tabulated "
-                    "calibration) or the PTFE sphere impactor"}),
+        "variant": ("variant", variants, {"units": "1", "long_name": f"the FE base run "
+                    f"({imp} impactor), one ingredient switched, ring dynamics off (point "
+                    f"masses on the tabulated calibration) or the {other} impactor"}),
     }
     data = {}
     for name, units, long_name in QUANTITIES:
@@ -580,17 +636,13 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         data[f"change_{name}"] = (("velocity", "variant"), q[name] / q[name][:, :1] - 1.0,
                                   {"units": "1", "long_name": f"relative change against the "
                                                              f"FE base run of: {long_name}"})
-    data["ratio_velocity_change"] = (
-        ("variant",), q["ratio_lp"][int(np.argmax(vel))] / q["ratio_lp"][int(np.argmin(vel))],
-        {"units": "1", "long_name": "F_N / F_1 (low-passed) at the highest velocity over "
-                                   "the lowest"})
     data["fe_energy_error"] = (("velocity", "variant"), eerr,
                                {"units": "1", "long_name": "FE energy balance error (NaN: "
                                                           "point masses)"})
     data["fe_dt"] = (("velocity", "variant"), dt, {"units": "s", "long_name": "FE time step"})
     data["cpu_time"] = (("velocity", "variant"), cpu,
                         {"units": "s", "long_name": "CPU time of the run", **TIMING})
-    ds = xr.Dataset(data, coords=coords)
+    ds = _velocity_change(xr.Dataset(data, coords=coords))
     h = hashlib.sha256(("".join(hashes) + str(base.attrs.get("scene_hash"))).encode())
     ds.attrs.update({
         "title": "granular study: fe_dynamics switches", "scene_name": "fe_dynamics switches",
@@ -598,9 +650,27 @@ def switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
         # FE runs only (their bound is 1e-4, not the kernel's 1e-6)
         "fe_energy_error_max": float(np.nanmax(eerr)), "fe_energy_tolerance": 1e-4,
         "count": count, "probe": probe, "set": str(cfg.get("set", "")),
+        "switch_impactor": imp,
+        # every velocity of the study, in order, whichever share of them this job ran
+        "switch_velocities": [float(c["velocity"]) for c in _switch_cases(
+            {k: v for k, v in cfg.items() if k not in ("chunk", "chunks")})],
         "chain_dataset": str(inputs[0]), "Conventions": base.attrs.get("Conventions", ""),
         "references": base.attrs.get("references", ""),
     })
+    return ds
+
+
+def merge_switches(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
+                   ) -> xr.Dataset:
+    """Join the chunk datasets of a split ``switches`` study (``inputs``, one velocity
+    each, :func:`_switch_cases`) in the config's order and take the ratio's velocity
+    dependence over all of them; the FE energy error is the worst chunk's, the runs
+    their sum, the scene hash the hash of the chunks' hashes."""
+    ds, parts = join_chunks(inputs, "velocity", "velocity", "switch_velocities",
+                            "fe_dynamics.switch_velocities", "velocities", compat="equals",
+                            join="exact")
+    ds = _velocity_change(ds.drop_vars("ratio_velocity_change"))
+    ds.attrs = _merged_attrs(parts)
     return ds
 
 
