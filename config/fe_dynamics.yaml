@@ -6,7 +6,7 @@
 #                      mesh-converged);
 #   full:              the text's 20 tubes at its four speeds, mu(16): 2.3 h of CPU in
 #                      four jobs, 1 h 18 min on two cores (benchmarks/fe_dynamics_full.md;
-#                      the switches about 5.8 h more), selected by
+#                      the switches about 2.8 h more, estimated), selected by
 #                      snakemake fe_dynamics --cores 2 --config 'fe_dynamics={set: full}'
 fe_dynamics:
   set: reduced
@@ -49,6 +49,12 @@ fe_dynamics:
         - {velocity: 1.0, n_through: 2}
         - {velocity: 10.0, n_through: 2}
       switches: [small_strain, guide_19.10mm, guide_19.50mm, bulk_viscosity]
+      # the switches' base run: the text's impactor, the PTFE sphere (with a tube
+      # impactor the FE's mu(16) hardly moves with velocity), at the two ends of the
+      # text's range; one job per velocity (4 FE runs of about 1000 s of CPU each, bulk
+      # viscosity twice that: about 1.4 h a job, estimated from the chain's runs)
+      switch_impactor: sphere
+      switch_velocities: [0.1, 10.0]
       # Table 7 in FE (study `thickness`): mu(16) at the text's other wall thicknesses at
       # 1 m/s, the PTFE sphere; R/t = 20 is the chain study's (one job, about 12 min of
       # CPU; benchmarks/fe_dynamics_full.md has the readings of its peaks)
@@ -85,3 +91,21 @@ fe_dynamics:
           - {h_contact: 1.0e-4, grading: 0.4}
           - {h_contact: 5.0e-5, grading: 0.3}
           - {h_contact: 2.5e-5, grading: 0.25}
+      # Fig. 7's core-shell chains in FE (study `core_shell`): config/ch2.yaml's chain
+      # (the steel sphere at 0.1 m/s, 19.05 mm particles) at its maps.zeta (0.1), S-W and
+      # W-S, plane strain, every cylinder meshed in its two layers. 32 particles, not
+      # Chapter 2's 100 (the FE's cost grows with the chain): F_m, L_s and V read over
+      # contacts 8-20 of every route alike; each run lasts until contact 25's first hump
+      # (the last the local speed reads) has closed (exploratory FE runs at 200 um,
+      # benchmarks/fe_dynamics_core_shell.md: S-W's peak there at 0.53 ms; W-S, much
+      # slower, reaches contact 19 at 1.02 ms). Two contact meshes; by Hertz's line
+      # contact the steel-shell contacts' half-width is about 10 um at 43 N, the
+      # nylon-shell ones' about 70 um at 30 N (estimates).
+      core_shell:
+        durations: {S-W: 7.0e-4, W-S: 1.8e-3}  # s (the point masses run twice as long)
+        count: 32
+        region: [8, 20]
+        lowpass: 1.0e+5     # Hz: the second reading, on low-passed contact forces
+        meshes:
+          - {h_contact: 2.0e-4, grading: 0.4}
+          - {h_contact: 1.0e-4, grading: 0.4}

@@ -27,15 +27,16 @@ def test_fe_target_outputs_in_the_ci_build(ci_run):
 
 def test_full_set_is_one_config_switch_away(tmp_path):
     """`--config 'fe_dynamics={set: full}'` selects the full set: the chain study as four
-    chunk jobs (one per velocity) and their merge, the switch study, the thickness
-    study (Table 7), the spheres study (Table 3) and the table10 study (Table 10; the
-    reduced set has none of the four and one chain job), nothing else of the
-    target; a set that does not exist stops the workflow at parse time, naming the key."""
+    chunk jobs (one per velocity) and their merge, the switch study as two (one per
+    switch velocity) and their merge, the thickness study (Table 7), the spheres study
+    (Table 3), the table10 study (Table 10) and the core_shell study (Fig. 7; the
+    reduced set has none of them but one chain job), nothing else of the target; a set
+    that does not exist stops the workflow at parse time, naming the key."""
     work = gate.scratch_copy(tmp_path / "full")
     jobs = dry_jobs(work, "fe_dynamics", "--config", "fe_dynamics={set: full}")
-    assert jobs.get("fe_dynamics_chunk") == 4, jobs
-    assert jobs.get("fe_dynamics_merge") == 1, jobs
-    # the switches, the thickness, spheres and table10 studies
+    assert jobs.get("fe_dynamics_chunk") == 6, jobs
+    assert jobs.get("fe_dynamics_merge") == 2, jobs
+    # the thickness, spheres, table10 and core_shell studies
     assert jobs.get("fe_dynamics_study") == 4, jobs
     assert dry_jobs(work, "fe_dynamics").get("fe_dynamics_study") == 1
     r = smk(work, "fe_dynamics", "-n", "--config", "fe_dynamics={set: huge}", check=False)

@@ -6,12 +6,14 @@
 # `fe_dynamics.set` picks the chain and cases (config/fe_dynamics.yaml): the reduced set
 # by default, `--config 'fe_dynamics={set: full}'` the text's 20 tubes at four speeds.
 from granular.studies import fe_dynamics as _fe
+from granular.studies import fe_ch2 as _fe_ch2
 from granular.studies import fe_ch5 as _fe_ch5
 from granular.studies import fe_spheres as _fe_spheres
 
 check_target("fe_dynamics", _fe)
 check_target("fe_dynamics", _fe_spheres)
 check_target("fe_dynamics", _fe_ch5)
+check_target("fe_dynamics", _fe_ch2)
 
 _FE = config["fe_dynamics"]
 # the studies see the chosen set only (editing the other set reruns nothing), and each
@@ -21,7 +23,7 @@ _FE_CFG = {"set": _FE["set"], "chain": _FE["chain"], **_FE["sets"][_FE["set"]]}
 
 
 # the blocks of the studies beside the chain: no other study reads them
-_OWN = ("spheres", "table10")
+_OWN = ("spheres", "table10", "core_shell")
 
 
 def _cfg_without(*keys):
@@ -31,7 +33,8 @@ def _cfg_without(*keys):
 # a set with `chunks` n runs its chain study as n jobs, each a share of the cases (one
 # velocity's two FE runs take about half an hour in the full set), merged in order
 _CHUNKS = int(_FE_CFG.get("chunks", 1))
-_CHAIN_CFG = _cfg_without("chunks", "switches", "thickness")
+_SWITCH_KEYS = ("switches", "switch_impactor", "switch_velocities")
+_CHAIN_CFG = _cfg_without("chunks", "thickness", *_SWITCH_KEYS)
 if _CHUNKS > 1:
     _CHAIN = Study([{**_CHAIN_CFG, "chunk": k, "chunks": _CHUNKS} for k in range(_CHUNKS)],
                    inputs=["contact_laws/tubes_al6061"], chunks=_CHUNKS,
@@ -43,8 +46,16 @@ else:
 _MU16 = int(_FE_CFG["probe"]) == 16
 
 # the ingredient switches (large rotations, guides, bulk viscosity) where the set names
-# any: the full set; the reduced one leaves them out for its CPU budget
+# any: the full set; the reduced one leaves them out for its CPU budget. One job per
+# velocity of `switch_velocities` (every case's without it), merged in order.
 _SWITCHES = bool(_FE_CFG["switches"])
+if _SWITCHES:
+    _SW_CFG = _cfg_without("chunks", "thickness")
+    _SW_N = len(_FE_CFG.get("switch_velocities") or _FE_CFG["cases"])
+    _SW_STUDY = (Study([{**_SW_CFG, "chunk": k, "chunks": _SW_N} for k in range(_SW_N)],
+                       inputs=["chain"], chunks=_SW_N,
+                       merge="granular.studies.fe_dynamics:merge_switches")
+                 if _SW_N > 1 else Study(_SW_CFG, inputs=["chain"]))
 
 # Table 7 in FE (study `thickness`: mu(16) at other wall thicknesses, the PTFE sphere)
 # where the set names its R/t: the full set; its table takes R/t = 20 from the chain
@@ -79,8 +90,17 @@ if _TABLE10:
         "striker": _CH5["experiments"]["striker"],
         "configurations": {str(n): _CH5["experiments"]["configurations"][str(n)]
                            for n in _FE_CFG["table10"]["configurations"]}}
+
+# Fig. 7's core-shell chains in FE (study `core_shell`, plane-strain composite cylinders)
+# where the set names its block: the full set. The chain, striker and zeta are
+# config/ch2.yaml's (its `chain` block and `maps.zeta`); the point-mass route on the FE
+# calibration reads contact_laws' core-shell family.
+_CORE_SHELL = bool(_FE_CFG.get("core_shell"))
+if _CORE_SHELL:
+    _CORE_SHELL_CFG = {"set": _FE["set"], "core_shell": _FE_CFG["core_shell"],
+                       "chain": config["ch2"]["chain"], "zeta": config["ch2"]["maps"]["zeta"]}
 _VALUES = (_TABLE7 + (["spheres"] if _SPHERES else [])
-           + (["table10"] if _TABLE10 else []))
+           + (["table10"] if _TABLE10 else []) + (["core_shell"] if _CORE_SHELL else []))
 # the renderer's first-hump reading beside the others: ch4_hc's threshold
 _HUMP = [float(config["ch4_hc"]["chain"]["hump_threshold"])]
 
@@ -91,10 +111,8 @@ target(
     # point-mass routes use the kernel), before the many short chain studies
     priority=10,
     studies={"chain": _CHAIN,
-             **({"switches": Study(_cfg_without("chunks", "thickness"),
-                                   inputs=["chain"])}
-                if _SWITCHES else {}),
-             **({"thickness": Study(_cfg_without("chunks", "cases", "switches"),
+             **({"switches": _SW_STUDY} if _SWITCHES else {}),
+             **({"thickness": Study(_cfg_without("chunks", "cases", *_SWITCH_KEYS),
                                     inputs=["contact_laws/tubes_al6061"])}
                 if _THICK else {}),
              **({"spheres": Study(_SPHERES_CFG, func="granular.studies.fe_spheres:spheres")}
@@ -105,7 +123,11 @@ target(
                                       [{"material": c[k]}
                                        for c in _TABLE10_CFG["configurations"].values()
                                        for k in ("launching", "tuning")])})}
-                if _TABLE10 else {})},
+                if _TABLE10 else {}),
+             **({"core_shell": Study(_CORE_SHELL_CFG,
+                                     func="granular.studies.fe_ch2:core_shell",
+                                     inputs=["contact_laws/core_shell_ch2"])}
+                if _CORE_SHELL else {})},
     figures={"model_error": Figure(["chain"], {"scene": "fe_dynamics", "kind": "numerics"},
                                    subcategory="FE against DEM"),
              # the text's mu(16) where the set is its chain (the full set: 20 tubes)
@@ -122,7 +144,12 @@ target(
              # Table 10's film-sensor records and the ratio against the contact mesh
              **({"table10": Figure(["table10"], {"scene": "fe_dynamics", "kind": "numerics"},
                                    paper=True, subcategory="FE against DEM")}
-                if _TABLE10 else {})},
+                if _TABLE10 else {}),
+             # Fig. 7's contact forces and F_m, L_s against the contact mesh
+             **({"core_shell": Figure(["core_shell"], {"scene": "fe_dynamics",
+                                                       "kind": "numerics"},
+                                      paper=True, subcategory="FE against DEM")}
+                if _CORE_SHELL else {})},
     tables={"model_error": Table(["chain"], func="model_error_table"),
             **({"switches": Table(["switches"], func="switches_table")} if _SWITCHES
                else {}),
@@ -132,9 +159,11 @@ target(
                                  args=[_T3_REFS])}
                if _SPHERES else {}),
             **({"table10": Table(["table10"], func="table10_table", paper=True)}
-               if _TABLE10 else {})},
+               if _TABLE10 else {}),
+            **({"core_shell": Table(["core_shell"], func="core_shell_table", paper=True)}
+               if _CORE_SHELL else {})},
     values=(Values(_VALUES, kwargs={"t3": _T3_REFS} if _SPHERES else {})
-            if _MU16 or _SPHERES or _TABLE10 else None),
-    paper=(paper_values_of("ch4_hc", "ch3", "ch5") if _MU16 or _SPHERES or _TABLE10
-           else None),
+            if _MU16 or _SPHERES or _TABLE10 or _CORE_SHELL else None),
+    paper=(paper_values_of("ch4_hc", "ch3", "ch5", "ch2")
+           if _MU16 or _SPHERES or _TABLE10 or _CORE_SHELL else None),
 )

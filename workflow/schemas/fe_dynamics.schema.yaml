@@ -79,10 +79,48 @@ definitions:
               additionalProperties: false
         required: [configurations, duration, lowpass, meshes]
         additionalProperties: false
+      # Fig. 7's core-shell chains in FE (study `core_shell`, module fe_ch2): ch2's chain
+      # at its maps.zeta; the region's bounds against the count are check_config's
+      core_shell:
+        type: object
+        properties:
+          durations:
+            type: object
+            properties:
+              S-W: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+              W-S: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+            minProperties: 1
+            additionalProperties: false
+          count: {type: integer, minimum: 8, maximum: 60}
+          region:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: integer, minimum: 1, maximum: 54}
+          lowpass: {type: number, exclusiveMinimum: 0}
+          meshes:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              properties:
+                h_contact: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+                grading: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              required: [h_contact, grading]
+              additionalProperties: false
+        required: [durations, count, region, lowpass, meshes]
+        additionalProperties: false
       switches:
         type: array
         uniqueItems: true
         items: {enum: [small_strain, guide_19.10mm, guide_19.50mm, bulk_viscosity]}
+      # the switches' base run: its impactor, and the velocities (of the cases) it runs
+      switch_impactor: {enum: [tube, sphere]}
+      switch_velocities:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 19.8}
     required: [count, probe, duration, cases, switches]
     additionalProperties: false
 properties:

@@ -1,16 +1,20 @@
-"""Chains of solid cylinders of several materials struck by a sphere, in plane-strain FE.
+"""Chains of solid or layered cylinders struck by a sphere, in plane-strain FE.
 
 Zhang sec. 5.1.3-5.1.4 (Table 10's experimental configurations): parts of solid
 cylinders of one diameter and length, each part its own material, in a row on a fixed
-rigid wall, struck on the first cylinder's side by a sphere. Every cylinder is a meshed
-half section (:func:`.meshes.half_section`) of the chain's plane-strain model; the
-sphere enters as an external :class:`.model.Striker` on the local 3D sphere-cylinder
-Hertz law (:func:`.ch4.sphere_striker`), spread over the cylinder's length.
+rigid wall, struck on the first cylinder's side by a sphere; and sec. 2.1.3 (Chapter
+2's composite chains): core-shell cylinders, the core and the shell tied. Every cylinder
+is a meshed half section (:func:`.meshes.half_section`, one layer per material) of the
+chain's plane-strain model; the sphere enters as an external :class:`.model.Striker` on
+the local 3D sphere-cylinder Hertz law (:func:`.ch4.sphere_striker`) with the first
+cylinder's outer material, spread over the cylinder's length.
 
-The penalty stiffness of the contacts is set from the softest material of the chain
-(:class:`.model.Options`), so a chain that mixes materials of very different moduli
-(steel and nylon, 56 : 1) makes its stiff contacts far too compliant; :func:`cylinder_chain`
-refuses a modulus ratio above ``max_modulus_ratio``.
+The penalty stiffness of the contacts is set from the softest outer material of the
+chain (:class:`.model.Options`), so a chain whose surfaces mix materials of very
+different moduli (steel and nylon, 56 : 1) makes its stiff contacts far too compliant;
+:func:`cylinder_chain` refuses a ratio of the outer layers' moduli above
+:data:`MAX_MODULUS_RATIO`. The layers inside a body may differ by any ratio (a steel
+shell on a nylon core): they are tied, not in contact.
 """
 
 from __future__ import annotations
@@ -31,23 +35,24 @@ from .model import Body, Chain, Options, Result, run
 
 __all__ = ["cylinder_chain", "contact_forces", "MAX_MODULUS_RATIO"]
 
-#: the largest ratio of the chain's plane-strain moduli E / (1 - nu^2) accepted: the
+#: the largest ratio of the contact surfaces' plane-strain moduli E / (1 - nu^2) accepted: the
 #: penalty of the stiffest contacts is then at least 1/MAX_MODULUS_RATIO of its own
 MAX_MODULUS_RATIO = 4.0
 
 
-def cylinder_chain(materials: Sequence[Material], a: float, length: float,
-                   sphere: Material, sphere_diameter: float, velocity: float,
-                   duration: float, h_contact: float, grading: float,
-                   record_interval: float, hertz: str = "elliptical"
-                   ) -> tuple[Result, Chain]:
-    """Run solid cylinders (one material each, left to right) on a rigid wall, struck
-    by a sphere, plane-strain FE.
+def cylinder_chain(materials: Sequence[Material | tuple[Material, ...]], a: float,
+                   length: float, sphere: Material, sphere_diameter: float,
+                   velocity: float, duration: float, h_contact: float, grading: float,
+                   record_interval: float, hertz: str = "elliptical",
+                   radii: tuple[float, ...] | None = None) -> tuple[Result, Chain]:
+    """Run solid or layered cylinders (left to right) on a rigid wall, struck by a
+    sphere, plane-strain FE.
 
     Parameters
     ----------
-    materials : sequence of Material, length N (2 to 60)
-        The cylinders' materials from the struck end.
+    materials : sequence, length N (2 to 60)
+        The cylinders from the struck end: each a Material (a solid cylinder) or a tuple
+        of Materials, one per layer of ``radii`` (core first).
     a, length : float
         Diameter 2R and length of every cylinder [m].
     sphere : Material
@@ -66,6 +71,9 @@ def cylinder_chain(materials: Sequence[Material], a: float, length: float,
         Record interval [s], > 0.
     hertz : {"elliptical", "equivalent"}
         Hertz form of the sphere on the first cylinder.
+    radii : tuple of float, optional
+        Outer radius of each layer [m], increasing, the last ``a / 2``; default ``(a /
+        2,)`` (solid). Every cylinder has these layers.
 
     Returns
     -------
@@ -73,26 +81,35 @@ def cylinder_chain(materials: Sequence[Material], a: float, length: float,
         The run and the assembled chain; :func:`contact_forces` gives its contact
         forces in the DEM's order.
     """
-    mats = tuple(materials)
-    if not 2 <= len(mats) <= 60:
-        raise SceneError("materials", f"need 2 to 60 cylinders, got {len(mats)}")
+    layers = [m if isinstance(m, tuple) else (m,) for m in materials]
+    if not 2 <= len(layers) <= 60:
+        raise SceneError("materials", f"need 2 to 60 cylinders, got {len(layers)}")
     R = 0.5 * float(a)
+    radii = (R,) if radii is None else tuple(float(r) for r in radii)
+    if not (all(0.0 < r0 < r1 for r0, r1 in zip(radii, radii[1:], strict=False))
+            and radii[0] > 0.0 and math.isclose(radii[-1], R, rel_tol=1e-9)):
+        raise SceneError("radii", f"must increase from above 0 to a / 2 = {R:.6g} m, got "
+                                  f"{radii}")
+    if any(len(m) != len(radii) for m in layers):
+        raise SceneError("materials", f"every cylinder needs one material per layer "
+                                      f"({len(radii)}), got {[len(m) for m in layers]}")
     in_range(h_contact, "h_contact", 0.0, 0.25 * R, "m, R/4 at most", lo_open=True)
     in_range(velocity, "velocity", 0.0, 20.0, "m/s", lo_open=True)
-    ep = [m.E / (1.0 - m.nu**2) for m in mats]
+    ep = [m[-1].E / (1.0 - m[-1].nu**2) for m in layers]
     if max(ep) / min(ep) > MAX_MODULUS_RATIO:
-        raise SceneError("materials", f"plane-strain moduli span {max(ep) / min(ep):.3g} "
-                                      f": 1, above {MAX_MODULUS_RATIO:g}: the penalty "
-                                      f"(set from the softest) would make the stiff "
-                                      f"contacts too compliant")
+        raise SceneError("materials", f"the contact surfaces' plane-strain moduli span "
+                                      f"{max(ep) / min(ep):.3g} : 1, above "
+                                      f"{MAX_MODULUS_RATIO:g}: the penalty (set from the "
+                                      f"softest) would make the stiff contacts too "
+                                      f"compliant")
     rs = 0.5 * float(sphere_diameter)
     mass = sphere.rho * 4.0 / 3.0 * math.pi * rs**3
-    st = sphere_striker(sphere, float(sphere_diameter), mats[0], R, mass, float(velocity),
-                        hertz)
+    st = sphere_striker(sphere, float(sphere_diameter), layers[0][-1], R, mass,
+                        float(velocity), hertz)
     if st.patch < h_contact:  # the patch must cover one contact segment
         st = replace(st, patch=float(h_contact))
-    mesh = half_section((R,), 0.0, h_contact=h_contact, grading=grading)
-    bodies = [Body(mesh, (m,), label=f"cylinder {i + 1}") for i, m in enumerate(mats)]
+    mesh = half_section(radii, 0.0, h_contact=h_contact, grading=grading)
+    bodies = [Body(mesh, m, label=f"cylinder {i + 1}") for i, m in enumerate(layers)]
     chain = Chain.build(bodies, Options(kinematics="plane_strain", length=float(length),
                                         wall=True), striker=st)
     res = run(chain, float(duration),

@@ -1,14 +1,15 @@
 """Figures, tables and paper values of the FE-vs-DEM studies (issue 22; the datasets of
 :mod:`granular.studies.fe_dynamics`: ``chain``, ``switches``, ``thickness``, and of
 :mod:`granular.studies.fe_spheres`: ``spheres``; of :mod:`granular.studies.fe_ch5`:
-``table10``).
+``table10``; of :mod:`granular.studies.fe_ch2`: ``core_shell``).
 
 The model error of each point-mass route, ``(DEM - FE) / FE``, on Chapter 4.1's tube
 chain against each route's CPU time; the full set's mu(16) against velocity and Table 7
 against R/t; Table 3's numerical wave speeds from an axisymmetric FE of every sphere;
-Table 10's simulated compression ratio from a plane-strain FE of every cylinder.
-A renderer never simulates: every number is read from the datasets (Table
-7's readings of the peaks from their stored low-passed forces).
+Table 10's simulated compression ratio from a plane-strain FE of every cylinder;
+Fig. 7's force amplitude and wave width from a plane-strain FE of every core-shell
+cylinder. A renderer never simulates: every number is read from the datasets (Table 7's
+readings of the peaks from their stored low-passed forces).
 """
 
 from __future__ import annotations
@@ -18,10 +19,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import xarray as xr
+from matplotlib.lines import Line2D
 
 from granular.figures.plotting import paper_value, plt, save, write_table
 
-__all__ = ["model_error", "model_error_table", "mu16", "spheres", "spheres_table",
+__all__ = ["core_shell", "core_shell_table", "model_error", "model_error_table", "mu16",
+           "spheres", "spheres_table",
            "switches_table", "table10", "table10_table", "thickness", "thickness_table",
            "values"]
 
@@ -32,6 +35,8 @@ ROUTE_LABELS = {"fe": "FE (plane strain)", "tabulated": "point masses, tabulated
                 "power": "point masses, power-law fit"}
 IMPACTOR_LABELS = {"tube": "tube impactor", "sphere": "PTFE sphere impactor"}
 MARKERS = {"tube": "o", "sphere": "^"}
+#: the measures of the core-shell study, as its dataset names them
+MEASURES_CS = ("F_m", "L5", "V")
 
 
 def model_error(ds: xr.Dataset, stem: str | Path) -> list[Path]:
@@ -131,7 +136,7 @@ def model_error_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
 
 def switches_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
     """Table: per velocity and variant (the FE base run, one ingredient switched, ring
-    dynamics off, the sphere impactor) the low-passed measures, their change against
+    dynamics off, the other impactor) the low-passed measures, their change against
     the base run, and the ratio's change between the lowest and highest velocity."""
     rows = []
     for v in ds.velocity.values:
@@ -148,10 +153,13 @@ def switches_table(ds: xr.Dataset, stem: str | Path) -> pd.DataFrame:
                              ds.ratio_velocity_change.sel(variant=w)),
                          "FE energy error": float(x.fe_energy_error),
                          "CPU (s)": float(x.cpu_time)})
-    note = ("d: relative change against the FE base run (tube impactor, large rotations, "
-            "no guide, no bulk viscosity). point_masses: ring dynamics off (the point "
-            "masses on the tabulated static calibration); sphere_impactor: the PTFE "
-            "sphere as an FE striker on the Hertz law. The last ratio column is the "
+    imp = str(ds.attrs.get("switch_impactor", "tube"))
+    other = {"tube": "sphere_impactor: the PTFE sphere as an FE striker on the Hertz law",
+             "sphere": "tube_impactor: a tube of the chain's section as the FE impactor"}
+    note = (f"d: relative change against the FE base run ({IMPACTOR_LABELS[imp]}, large "
+            f"rotations, no guide, no bulk viscosity). point_masses: ring dynamics off (the "
+            f"point masses on the tabulated static calibration, the same impactor); "
+            f"{other[imp]}. The last ratio column is the "
             "velocity dependence of F_N/F_1 under each variant. CPU times are this "
             "machine's.")
     return write_table(pd.DataFrame(rows), stem, note, floatfmt=".4g")
@@ -607,6 +615,126 @@ def table10_table(ds: xr.Dataset, stem: str | Path, paper: dict | None = None
     return write_table(pd.DataFrame(out), stem, note, floatfmt=".4g")
 
 
+_CS_ROUTES = {"fe": ("FE (plane strain)", "k", "-"),
+              "dem_ee": ("point masses, Palmgren with $E_e$ (ch2)", "C2", "--"),
+              "dem_mechanics": ("point masses, FE calibration (ch2 mechanics)", "C4", ":")}
+#: the text's Fig. 7 ids of each configuration: (F_m, L_s)
+_CS_IDS = {"S-W": ("ch2.fm_sw_zeta0.1", "ch2.ls_sw_zeta0.1"),
+           "W-S": ("ch2.fm_ws_zeta0.1", "ch2.ls_ws_zeta0.1")}
+
+
+def _cs_ids(ds: xr.Dataset, name: str) -> tuple[str | None, str | None]:
+    """The text's (F_m, L_s) ids of a configuration, where the study is at their zeta."""
+    return _CS_IDS.get(name, (None, None)) if float(ds.attrs["zeta"]) == 0.1 else (None, None)
+
+
+def core_shell(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> list[Path]:
+    """Fig. 7's chains in FE: per configuration, (top) the contact forces at the region's
+    first, middle and last contacts, FE on the finest mesh against both point-mass
+    routes, and (middle, bottom) F_m and L_s against the FE's contact element size beside
+    the point-mass routes and the text's values.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The ``core_shell`` study (dims configuration, mesh, dem_route, route, sample,
+        contact).
+    stem : str or Path
+        Output path without suffix.
+    paper : dict, optional
+        ``{id: {value, pm}}`` of the dissertation (Fig. 7's F_m and L_s).
+    """
+    confs = ds.configuration.values.astype(str)
+    fig, axes = plt.subplots(3, len(confs), figsize=(5.0 * max(len(confs), 1.5), 11.0),
+                             squeeze=False)
+    lo, hi = (int(x) for x in ds.attrs["region"])
+    h = 1e6 * ds.mesh.values
+    for k, name in enumerate(confs):
+        c = ds.sel(configuration=name)
+        ax = axes[0, k]
+        t = 1e6 * c.time.values
+        for j, ct in enumerate(ds.contact.values):
+            for route, (_, _, ls) in _CS_ROUTES.items():
+                ax.plot(t, c.force.sel(route=route, contact=ct), color=f"C{j}", ls=ls,
+                        lw=1.3 if route == "fe" else 1.0)
+        ax.set_xlabel(r"time since impact [$\mu$s]")
+        ax.set_ylabel("contact force [N]")
+        ax.set_title(f"{name}, $\\zeta$ = {float(ds.attrs['zeta']):g}: {ds.attrs['striker']}",
+                     fontsize=9)
+        # line style: the route; colour: the contact
+        handles = ([Line2D([], [], color="k", ls=ls, label=lab)
+                    for lab, _, ls in _CS_ROUTES.values()]
+                   + [Line2D([], [], color=f"C{j}", label=f"contact {int(ct)}")
+                      for j, ct in enumerate(ds.contact.values)])
+        ax.legend(handles=handles, fontsize=6.5, loc="upper center",
+                  bbox_to_anchor=(0.5, -0.16), ncol=2)
+        fm_id, ls_id = _cs_ids(ds, name)
+        for ax, q, ylabel, pid in ((axes[1, k], "F_m", f"$F_m$, contacts {lo}-{hi} [N]", fm_id),
+                                   (axes[2, k], "L5", f"$L_s$, contacts {lo}-{hi} "
+                                                      f"[diameters]", ls_id)):
+            ax.plot(h, c[f"{q}_fe"], "ko-", label="FE (plane strain, raw)")
+            ax.plot(h, c[f"{q}_fe_lp"], "k^", mfc="none", ls="none",
+                    label=f"FE (low-passed {ds.attrs['lowpass'] / 1e3:g} kHz)")
+            for route in ds.dem_route.values.astype(str):
+                lab, col, ls = _CS_ROUTES[route]
+                ax.axhline(float(c[f"{q}_dem"].sel(dem_route=route)), color=col, ls=ls,
+                           label=lab)
+            _text_lines(ax, paper, [(pid, "text FE (ABAQUS, its region)", "C3")])
+            ax.set_ylabel(ylabel)
+            _mesh_axis(ax, h, r"FE contact element size [$\mu$m] (finer to the right)")
+            ax.invert_xaxis()
+        axes[1, k].get_legend().remove()  # the bottom row's legend names the same lines
+    fig.suptitle(f"Fig. 7's core-shell chains: plane-strain FE of every composite cylinder "
+                 f"(granular.fe_dynamics)\nagainst Chapter 2's point masses, "
+                 f"{int(ds.attrs['count'])} particles on a rigid wall", fontsize=10)
+    fig.tight_layout()
+    return save(fig, stem)
+
+
+def core_shell_table(ds: xr.Dataset, stem: str | Path, paper: dict | None = None
+                     ) -> pd.DataFrame:
+    """Fig. 7's F_m, L_s and the speed: the text's beside the FE at each mesh and both
+    point-mass routes, with the FE's mesh change and cost and each route's model error.
+    Parameters as :func:`core_shell`; returns the table (also ``stem.csv``, ``stem.md``)."""
+    out = []
+    units = {"F_m": "N", "L5": "diameters", "V": "m/s"}
+    for name in ds.configuration.values.astype(str):
+        c = ds.sel(configuration=name)
+        ids = dict(zip(("F_m", "L5"), _cs_ids(ds, name), strict=True))
+        for q in MEASURES_CS:
+            row = {"configuration": name, "quantity": f"{'L_s' if q == 'L5' else q} "
+                                                      f"({units[q]})"}
+            v = paper_value(paper, ids.get(q))
+            row["text FE (ABAQUS)"] = np.nan if v is None else v
+            for hh in ds.mesh.values:
+                row[f"FE h={1e6 * hh:g} um"] = float(c[f"{q}_fe"].sel(mesh=hh))
+            row["FE low-passed, finest"] = float(c[f"{q}_fe_lp"][-1])
+            row["FE mesh change"] = float(c[f"{q}_mesh_change"])
+            for route in ds.dem_route.values.astype(str):
+                row[route] = float(c[f"{q}_dem"].sel(dem_route=route))
+                row[f"{route} vs FE"] = float(c[f"{q}_err_dem"].sel(dem_route=route))
+            row["FE CPU (s)"] = float(c.cpu_time_fe[-1])
+            for route in ds.dem_route.values.astype(str):
+                row[f"{route} CPU (s)"] = float(c.cpu_time_dem.sel(dem_route=route))
+            row["FE energy error"] = float(c.fe_energy_error[-1])
+            out.append(row)
+    a = ds.attrs
+    lo, hi = (int(x) for x in a["region"])
+    note = (f"{int(a['count'])} core-shell cylinders at zeta = {a['zeta']:g} on a rigid wall, "
+            f"struck by a {a['striker']}; every route read alike over contacts {lo}-{hi}: "
+            f"F_m the mean first-hump peak (above {a['hump_threshold']:g} of each record's "
+            f"maximum), L_s the mean 5 % width (leading half, doubled) times the local "
+            f"speed, V from the first-hump peaks of contacts {lo} and {hi}. FE: "
+            f"plane-strain six-node triangles of every cylinder, core and shell tied "
+            f"(granular.fe_dynamics), frictionless, no guide; FE mesh change: between the "
+            f"two finest meshes, relative to the finest. dem_ee: Palmgren's law with the "
+            f"Eq. 26/27 modulus (ch2's route); dem_mechanics: the particle's plane-strain "
+            f"FE calibration (ch2's route mechanics); vs FE: (route - FE) / FE on the "
+            f"finest mesh. The text's values are read over its own (unstated) region of a "
+            f"longer chain. CPU times are this machine's.")
+    return write_table(pd.DataFrame(out), stem, note, floatfmt=".4g")
+
+
 def _by_scene(datasets: tuple[xr.Dataset, ...], name: str) -> xr.Dataset | None:
     """The dataset among ``datasets`` written by the study ``fe_dynamics <name>``."""
     for d in datasets:
@@ -625,8 +753,9 @@ def values(*datasets: xr.Dataset, t3: dict | None = None) -> dict:
     is at the wall, where they do not overlap its reflection). With the ``spheres`` study,
     Table 3's numerical speeds by the route ``@fe`` (the ids ``t3`` names: ``{case:
     {role: id}}``, config/ch3.yaml), and with the ``table10`` study Table 10's simulated
-    ratios, each from the finest mesh where it is within :data:`MESH_TOLERANCE` of the
-    next coarser one. The datasets are told apart by their studies' names."""
+    ratios, and with the ``core_shell`` study Fig. 7's F_m and L_s (zeta = 0.1), each
+    from the finest mesh where it is within :data:`MESH_TOLERANCE` of the next coarser
+    one. The datasets are told apart by their studies' names."""
     from granular.figures.ch4_hc import MU16_KEYS
 
     out: dict = {}
@@ -661,6 +790,26 @@ def values(*datasets: xr.Dataset, t3: dict | None = None) -> dict:
                 "value": float(c.alpha_fe[-1]),
                 "note": (f"{note}; F_13/F_1 of the first humps; Chapter 5's DEM on the "
                          f"same chain: {float(c.alpha_dem.sel(dem_route='dem')):.4g}")}
+    cs = _by_scene(datasets, "core_shell")
+    if cs is not None:
+        hs = 1e6 * cs.mesh.values
+        lo, hi = (int(x) for x in cs.attrs["region"])
+        for name in cs.configuration.values.astype(str):
+            c = cs.sel(configuration=name)
+            for q, pid in zip(("F_m", "L5"), _cs_ids(cs, name), strict=True):
+                change = float(c[f"{q}_mesh_change"])
+                if pid is None or not abs(change) <= MESH_TOLERANCE:
+                    continue
+                note = (f"plane-strain FE of every core-shell cylinder (granular."
+                        f"fe_dynamics), {int(cs.attrs['count'])} particles, contacts "
+                        f"{lo}-{hi}, contact elements of {hs[-1]:g} um")
+                if hs.size > 1:
+                    note += f", {change:+.2%} from {hs[-2]:g} um"
+                routes = ", ".join(f"{r} {float(c[f'{q}_dem'].sel(dem_route=r)):.4g}"
+                                   for r in cs.dem_route.values.astype(str))
+                out[f"{pid}@fe"] = {"value": float(c[f"{q}_fe"][-1]),
+                                    "note": f"{note}; point masses on the same chain: "
+                                            f"{routes}"}
     ds = _by_scene(datasets, "chain")
     if ds is None or not _is_mu16(ds):
         return out

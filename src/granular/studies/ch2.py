@@ -520,19 +520,44 @@ def map_measures(res: RunResult, count: int, a: float, thr: float) -> dict:
     its first-hump peak ``F_m``, the widths ``L5`` (5 %, leading half doubled) and
     ``L50`` (FWHM) in diameters at the local speed ``V_local``; the same with each
     hump's first local maximum (``*_first_max``)."""
-    pk = [first_hump(res.time, res.contact_force[:, c], thr) for c in range(1, count)]
+    return force_map_measures(res.time, res.contact_force, count, a, thr)
+
+
+def force_map_measures(t: np.ndarray, F: np.ndarray, count: int, a: float, thr: float
+                       ) -> dict:
+    """:func:`map_measures` of any record of contact forces (a DEM run's or an FE's).
+
+    Parameters
+    ----------
+    t : ndarray, shape (R,)
+        Record times [s].
+    F : ndarray, shape (R, >= count)
+        Contact forces [N], column k the contact between bodies k and k + 1 (0: the
+        striker's); contacts 1..count-1 are read.
+    count : int
+        One more than the last contact read.
+    a : float
+        Particle diameter [m] (speeds and widths in diameters).
+    thr : float
+        First-hump threshold, a fraction of each record's maximum.
+
+    Returns
+    -------
+    dict
+        Lists of length count - 1, as :func:`map_measures`.
+    """
+    pk = [first_hump(t, F[:, c], thr) for c in range(1, count)]
     v_loc = _local_speed(np.array([x.t_peak for x in pk]), a)
     v_loc1 = _local_speed(np.array([x.t_first_max for x in pk]), a)
-    F = res.contact_force
     return {
         "F_m": [x.peak for x in pk],
-        "L5": [hump_width(res.time, F[:, c], pk[c - 1], 0.05, WIDTH_EDGE) * v_loc[c - 1] / a
+        "L5": [hump_width(t, F[:, c], pk[c - 1], 0.05, WIDTH_EDGE) * v_loc[c - 1] / a
                for c in range(1, count)],
-        "L50": [hump_width(res.time, F[:, c], pk[c - 1], 0.5) * v_loc[c - 1] / a
+        "L50": [hump_width(t, F[:, c], pk[c - 1], 0.5) * v_loc[c - 1] / a
                 for c in range(1, count)],
         "V_local": v_loc,
         "F_m_first_max": [x.first_max for x in pk],
-        "L5_first_max": [hump_width(res.time, F[:, c], _at_first_max(pk[c - 1]), 0.05,
+        "L5_first_max": [hump_width(t, F[:, c], _at_first_max(pk[c - 1]), 0.05,
                                     WIDTH_EDGE) * v_loc1[c - 1] / a
                          for c in range(1, count)],
     }

@@ -28,11 +28,85 @@ from granular.core.settings import Numerics
 from granular.core.system import System
 
 __all__ = ["ChapterScene", "n_particles", "study_block", "n_contacts", "int_list", "integer",
-           "within", "increasing", "distinct", "below", "join_chunks", "TIMING"]
+           "within", "increasing", "distinct", "below", "join_chunks", "padded_records",
+           "refining_meshes", "below_nyquist", "stacked_on", "TIMING"]
 
 #: attribute that marks a dataset variable as a measurement of the machine (CPU or wall
 #: times): not gated, not compared between runs (tests/regression/gate.py)
 TIMING = {"nondeterministic": "timing"}
+
+
+def refining_meshes(meshes: Any, key: str, h_max: float) -> None:
+    """An FE study's contact meshes: a list of ``{h_contact, ...}`` whose sizes [m] lie in
+    (0, ``h_max``] and decrease (coarse to fine, so the last two show the convergence)."""
+    hs = [m.get("h_contact") for m in meshes or []]
+    if not hs or any(not isinstance(h, (int, float)) or not 0 < h <= h_max for h in hs) \
+            or any(b >= a for a, b in zip(hs, hs[1:], strict=False)):
+        raise SceneError(key, f"h_contact must be numbers in (0, R/4 = {h_max:g}] m that "
+                              f"decrease (coarse to fine), got {hs}")
+
+
+def below_nyquist(fc: Any, record_interval: Any, key: str,
+                  interval_key: str = "record_interval") -> None:
+    """A low-pass cut-off [Hz] in (0, 1 / (2 record_interval)): one the records can carry
+    (``record_interval`` [s] a positive number, else the error names ``interval_key``)."""
+    rec = record_interval
+    if not (isinstance(rec, (int, float)) and not isinstance(rec, bool) and rec > 0):
+        raise SceneError(interval_key, f"must be a number > 0 (s), got {rec!r}")
+    if not (isinstance(fc, (int, float)) and 0 < fc < 0.5 / rec):
+        raise SceneError(key, f"must be in (0, 1 / (2 record_interval) = {0.5 / rec:g}) Hz, "
+                              f"got {fc!r}")
+
+
+def stacked_on(t: np.ndarray, first: np.ndarray,
+               others: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray, np.ndarray]:
+    """One case's records of several routes on the first route's times.
+
+    Parameters
+    ----------
+    t : ndarray, shape (R,)
+        The first route's record times [s] (an FE run's).
+    first : ndarray, shape (R, k)
+        Its records.
+    others : list of (t_j, F_j)
+        The other routes' times, shape (R_j,), and records, shape (R_j, k), linearly
+        interpolated to ``t`` (point-mass runs record on their own steps).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        ``t`` and the records, shape (1 + len(others), R, k): one entry of
+        :func:`padded_records`.
+    """
+    rec = [first] + [np.column_stack([np.interp(t, tj, Fj[:, i]) for i in range(first.shape[1])])
+                     for tj, Fj in others]
+    return t, np.stack(rec)
+
+
+def padded_records(records: list[tuple[np.ndarray, np.ndarray]]
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Records of different lengths (one per case) as NaN-padded arrays.
+
+    Parameters
+    ----------
+    records : list of (t, F)
+        Per case its record times ``t``, shape (R_i,), and values ``F``, shape
+        (routes, R_i, k).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Times, shape (cases, R), and values, shape (cases, routes, R, k), ``R`` the
+        longest record; NaN after each shorter one's end.
+    """
+    n_t = max(t.size for t, _ in records)
+    nr, _, k = records[0][1].shape
+    t_all = np.full((len(records), n_t), np.nan)
+    out = np.full((len(records), nr, n_t, k), np.nan)
+    for i, (t, F) in enumerate(records):
+        t_all[i, :t.size] = t
+        out[i, :, :t.size] = F
+    return t_all, out
 
 
 def join_chunks(inputs, dim: str, coord: str, order_attr: str, key: str, what: str,

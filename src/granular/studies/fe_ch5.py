@@ -50,7 +50,13 @@ from granular.measures.reflection import closed_first_hump
 from granular.numerics.integrate import run
 from granular.scene import build_scene
 from granular.studies import ch5
-from granular.studies.common import TIMING
+from granular.studies.common import (
+    TIMING,
+    below_nyquist,
+    padded_records,
+    refining_meshes,
+    stacked_on,
+)
 
 __all__ = ["check_config", "ratio", "table10"]
 
@@ -102,17 +108,10 @@ def check_config(cfg: dict, materials: dict | None = None, config: dict | None =
                                  f"configuration {name}'s moduli span {max(ep) / min(ep):.3g}"
                                  f" : 1, above the FE's {MAX_MODULUS_RATIO:g}")
         positive(block.get("duration"), f"{key}.duration", "s")
-        hs = [m.get("h_contact") for m in block.get("meshes") or []]
-        if not hs or any(not isinstance(h, (int, float)) or not 0 < h <= R / 4 for h in hs) \
-                or any(b >= a for a, b in zip(hs, hs[1:], strict=False)):
-            raise SceneError(f"{key}.meshes", f"h_contact must be numbers in (0, R/4 = "
-                                              f"{R / 4:g}] m that decrease (coarse to fine), "
-                                              f"got {hs}")
-        fc, rec = block.get("lowpass"), (ch5cfg.get("chain") or {}).get("record_interval")
-        if isinstance(fc, (int, float)) and isinstance(rec, (int, float)) \
-                and not 0 < fc < 0.5 / rec:
-            raise SceneError(f"{key}.lowpass", f"must be in (0, 1 / (2 record_interval) = "
-                                               f"{0.5 / rec:g}) Hz, got {fc!r}")
+        refining_meshes(block.get("meshes"), f"{key}.meshes", R / 4)
+        below_nyquist(block.get("lowpass"),
+                      (ch5cfg.get("chain") or {}).get("record_interval"), f"{key}.lowpass",
+                      "ch5.chain.record_interval")
 
 
 def ratio(t: np.ndarray, F: np.ndarray, sensors: tuple[int, int], threshold: float
@@ -253,23 +252,13 @@ def table10(cfg: dict, materials: dict[str, Material] | None = None, inputs=()
                 scene="plane-strain cylinder chain", configuration=c, duration=duration,
                 mesh=m, a=a, length=length, striker=st,
                 materials={x.name: (x.E, x.rho, x.nu) for x in (*mats, sphere)}))
-        tt = res.t
-        rec = [F[:, list(sensors)]] + [np.column_stack([np.interp(tt, td, Fd[:, j])
-                                                        for j in range(2)])
-                                       for td, Fd in dem_F]
-        records.append((tt, np.stack(rec)))
+        records.append(stacked_on(res.t, F[:, list(sensors)], dem_F))
     return _dataset(cfg, names, sensors, fe, dem, records, dem_results, hashes)
 
 
 def _dataset(cfg, names, sensors, fe, dem, records, dem_results, hashes) -> xr.Dataset:
     blk = cfg["table10"]
-    n_t = max(tt.size for tt, _ in records)
-    nr = 1 + len(DEM_ROUTES)
-    t_all = np.full((len(names), n_t), np.nan)
-    force = np.full((len(names), nr, n_t, 2), np.nan)
-    for ic, (tt, rec) in enumerate(records):
-        t_all[ic, :tt.size] = tt
-        force[ic, :, :tt.size] = rec
+    t_all, force = padded_records(records)
     finest = fe["alpha"][:, -1]
     nm = fe["alpha"].shape[1]
     one = {"units": "1"}
