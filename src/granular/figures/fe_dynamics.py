@@ -680,6 +680,13 @@ def core_shell(ds: xr.Dataset, stem: str | Path, paper: dict | None = None) -> l
                 ax.axhline(float(c[f"{q}_dem"].sel(dem_route=route)), color=col, ls=ls,
                            label=lab)
             _text_lines(ax, paper, [(pid, "text FE (ABAQUS, its region)", "C3")])
+            # every line inside the axes (axhline does not widen them)
+            vals = [*c[f"{q}_fe"].values, *c[f"{q}_fe_lp"].values, *c[f"{q}_dem"].values,
+                    *([paper_value(paper, pid)] if paper_value(paper, pid) is not None
+                      else [])]
+            lo_v, hi_v = float(np.nanmin(vals)), float(np.nanmax(vals))
+            pad = 0.08 * (hi_v - lo_v) or 0.05 * abs(hi_v) or 1.0
+            ax.set_ylim(lo_v - pad, hi_v + pad)
             ax.set_ylabel(ylabel)
             _mesh_axis(ax, h, r"FE contact element size [$\mu$m] (finer to the right)")
             ax.invert_xaxis()
