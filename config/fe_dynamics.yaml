@@ -79,10 +79,11 @@ fe_dynamics:
       # named here, plane strain, every cylinder meshed, the steel sphere on the 3D
       # Hertz law. Solid ones only (the hollow ones take the table's mass ratio by
       # their density); configuration 2 (steel and nylon, moduli 56 : 1) is beyond the
-      # FE's one-penalty contact. Three contact meshes, each halving the elements: the
+      # FE's one-penalty contact. Four contact meshes, each halving the elements: the
       # steel-steel contact half-width at 550 N is about 40 um, so the ratio moves
-      # with the mesh until the contacts are resolved (200-50 um: 1.26 / 1.15 / 1.04).
-      # One job, 2213 s of CPU measured (25 um alone 1530 s).
+      # with the mesh until the contacts are resolved (200-25 um: 1.26 / 1.15 / 1.04 /
+      # 1.01; 12.5 um 0.988, -2.0 %, measured apart: benchmarks/fe_dynamics_tables_3_10.md).
+      # One job, about 7700 s of CPU (measured: 100-25 um 2213 s, 12.5 um 5456 s).
       table10:
         configurations: ["1"]
         duration: 3.5e-4    # s: contact 13's first hump has closed (DEM: at 0.28 ms)
@@ -91,6 +92,7 @@ fe_dynamics:
           - {h_contact: 1.0e-4, grading: 0.4}
           - {h_contact: 5.0e-5, grading: 0.3}
           - {h_contact: 2.5e-5, grading: 0.25}
+          - {h_contact: 1.25e-5, grading: 0.2}
       # Fig. 7's core-shell chains in FE (study `core_shell`): config/ch2.yaml's chain
       # (the steel sphere at 0.1 m/s, 19.05 mm particles) at its maps.zeta (0.1), S-W and
       # W-S, plane strain, every cylinder meshed in its two layers. 32 particles, not
