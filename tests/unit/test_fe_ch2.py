@@ -150,7 +150,7 @@ def _squeeze(conf: str, mass_ratio: float, V: float) -> float:
 def test_layered_squeeze_tends_to_the_static_calibration():
     """The quasi-static limit of layered bodies (the solid one's is test_fe_dynamics'):
     W-S (nylon shell on a steel core) between flats of 20 times its mass at 0.5 m/s
-    peaks within 3 % of the flat on the static calibration (measured -0.04 %). S-W (a
+    peaks within 3 % of the flat on the static calibration (measured -0.09 %). S-W (a
     steel shell on the slow nylon core) is further from quasi-static there (measured
     +4.7 %): with flats of 100 times its mass at 0.1 m/s (a slower, longer contact) the
     difference falls below half of that and within 3 % (measured +1.1 %)."""
