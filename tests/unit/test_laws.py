@@ -310,7 +310,9 @@ def test_a_kind_added_to_the_registry_reaches_every_consumer(tmp_path):
     variant = "stateful"  # registers a stateless and a state-carrying kind
     import json
 
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba")}
+    # LLVM's optimisation level 0: the test checks what the kinds compute, not how fast
+    # they run, and the unoptimised kernel compiles sooner (benchmarks/pipeline_times.md)
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba"), "NUMBA_OPT": "0"}
     res = subprocess.run([sys.executable, "-c", NEW_KIND, variant], env=env,
                          capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stderr[-3000:]
