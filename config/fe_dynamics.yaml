@@ -6,7 +6,7 @@
 #                      mesh-converged);
 #   full:              the text's 20 tubes at its four speeds, mu(16): 2.3 h of CPU in
 #                      four jobs, 1 h 18 min on two cores (benchmarks/fe_dynamics_full.md;
-#                      the switches about 2.8 h more, estimated), selected by
+#                      the switches about 2.5 h more on two cores), selected by
 #                      snakemake fe_dynamics --cores 2 --config 'fe_dynamics={set: full}'
 fe_dynamics:
   set: reduced
@@ -51,8 +51,9 @@ fe_dynamics:
       switches: [small_strain, guide_19.10mm, guide_19.50mm, bulk_viscosity]
       # the switches' base run: the text's impactor, the PTFE sphere (with a tube
       # impactor the FE's mu(16) hardly moves with velocity), at the two ends of the
-      # text's range; one job per velocity (4 FE runs of about 1000 s of CPU each, bulk
-      # viscosity twice that: about 1.4 h a job, estimated from the chain's runs)
+      # text's range; one job per velocity: about 2.5 h of CPU each (runs of
+      # benchmarks/fe_dynamics_switches_full.md, two side by side: large rotations off
+      # 1530 s, each guide 2120 s; bulk viscosity estimated at twice the base's 1600 s)
       switch_impactor: sphere
       switch_velocities: [0.1, 10.0]
       # Table 7 in FE (study `thickness`): mu(16) at the text's other wall thicknesses at
