@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import datetime as _dt
 import json
-import os
 import time
 from pathlib import Path
 
@@ -36,6 +35,16 @@ ORDER = ("base", "guide_19.50mm", "small_strain", "bulk_viscosity", "guide_19.10
 #: run of 6ecb796): mu(16) low-passed of the routes the switches do not rerun
 CHAIN = {0.1: {"point_masses": 0.7887, "tube_impactor": 0.5583, "base": 0.931},
          10.0: {"point_masses": 0.7222, "tube_impactor": 0.5437, "base": 0.5294}}
+
+
+def text_mu16() -> dict[float, float]:
+    """The text's mu(16) at each velocity (config/paper_values.yaml, ``ch4.mu16.*``)."""
+    from granular.figures.ch4_hc import MU16_KEYS
+    from granular.io.paper import load_paper_values
+
+    vals = {e["id"]: e["value"]
+            for e in load_paper_values(REPO / "config" / "paper_values.yaml")}
+    return {v: float(vals[f"ch4.mu16.{k}"]) for v, k in MU16_KEYS.items()}
 
 
 def full_set() -> dict:
@@ -99,8 +108,8 @@ def report(workdir: Path, out: Path) -> None:
         "(benchmarks/fe_dynamics_full.md), not rerun.",
         "",
         f"Written by benchmarks/fe_dynamics_switches_full.py --report on "
-        f"{_dt.date.today()}; host: 2 cores, the two velocities side by side; load "
-        f"average {os.getloadavg()[0]:.1f} at the report.",
+        f"{_dt.date.today()}; host: 2 cores, the two velocities side by side (CPU "
+        "times are each run's own).",
         "",
         "## Runs",
         "",
@@ -130,8 +139,9 @@ def report(workdir: Path, out: Path) -> None:
     if missing:
         lines += ["", "Not run at both velocities: " + ", ".join(missing) + " (the script "
                   "resumes where its files stop)."]
-    lines += ["", f"The text (Zhang sec. 4.1.3.1): 0.755 and 0.492, 10 / 0.1 = "
-              f"{0.492 / 0.755:.3f}. The chain study's base run gave "
+    text = text_mu16()
+    lines += ["", f"The text (Zhang sec. 4.1.3.1, App. K): {text[lo]:g} and {text[hi]:g}, "
+              f"10 / 0.1 = {text[hi] / text[lo]:.3f}. The chain study's base run gave "
               f"{CHAIN[lo]['base']} and {CHAIN[hi]['base']}.", ""]
     png = out.with_suffix(".png")
     figure(workdir, ratio, png)
@@ -162,8 +172,9 @@ def figure(workdir: Path, ratio: dict, png: Path) -> None:
         if np.all(np.isnan(ys)):
             continue
         a.plot([lo, hi], ys, color=color, ls=ls, marker="o", label=name.replace("_", " "))
-    a.plot([0.1, 0.5, 1.0, 10.0], [0.755, 0.6737, 0.6208, 0.4918], "s", color="0.5",
-           mfc="none", label="text (3D ABAQUS/Explicit)")
+    text = text_mu16()
+    a.plot(list(text), list(text.values()), "s", color="0.5", mfc="none",
+           label="text (3D ABAQUS/Explicit)")
     a.set(xscale="log", xlabel="impact velocity (m/s)", ylabel="mu(16) = F_16 / F_1, "
           f"low-passed at {fc / 1e3:g} kHz", title="(a) mu(16) of each variant")
     a.legend(fontsize=7, loc="upper right")
@@ -180,7 +191,9 @@ def figure(workdir: Path, ratio: dict, png: Path) -> None:
     b.legend(fontsize=7, loc="upper left")
     fig.suptitle("20 Al 6061 tubes, R/t 20, PTFE sphere: plane-strain FE "
                  "(granular.fe_dynamics), one ingredient switched at a time; point "
-                 "masses: the static calibration", fontsize=8)
+                 "masses: the static calibration\nleft out: the third dimension (the "
+                 "sphere's load spread over the tube's length); not run on 20 tubes: "
+                 "bulk viscosity, the 19.10 mm guide", fontsize=8)
     fig.savefig(png, dpi=150)
     plt.close(fig)
 
